@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def measure() -> dict:
     os.environ["SHIP_SIM_CACHE"] = tempfile.mkdtemp(prefix="ship-sim-bench-")
-    from ship_sim_ros.physics.model import radiation_for_speed
+    from ship_sim_ros.physics.model import wave_frequency_corner, zero_speed_retardation
     from ship_sim_ros.physics.radiation import MemoryForce
     from ship_sim_ros.physics.strip_theory import StripTheory
     from ship_sim_ros.ship_file import load_ship
@@ -35,12 +35,12 @@ def measure() -> dict:
     strip = StripTheory(ship)
     tables = time.perf_counter() - start
     start = time.perf_counter()
-    retardation = radiation_for_speed(strip, speed)
+    retardation = zero_speed_retardation(strip)
     kernels = time.perf_counter() - start
     start = time.perf_counter()
     StripTheory(ship)
     cached = time.perf_counter() - start
-    memory = MemoryForce(retardation, 0.05)
+    memory = MemoryForce(retardation, 0.05, forward_speed=speed, corner=wave_frequency_corner(strip))
     state = np.zeros(12)
     state[2], state[8], state[9] = -1.0, 0.1, 0.01
     memory.reset(state, 0.0)

@@ -32,7 +32,8 @@ TURN = math.radians(35.0)
 @pytest.fixture(scope="module")
 def roro_turns(roro):
     speed = roro.speed_from_froude(0.21)
-    return {side: simulate_manoeuvre(roro, speed, turning_circle=side * TURN, model="6dof", max_duration=160.0)
+    # 200 s: the 180° heading change takes 164 s (the MMG model's timing, radiation on or off).
+    return {side: simulate_manoeuvre(roro, speed, turning_circle=side * TURN, model="6dof", max_duration=200.0)
             for side in (1, -1)}
 
 
@@ -58,7 +59,7 @@ def test_roro_port_and_starboard_turns_are_mirror_images(roro, roro_turns):
 
 def test_held_speed_turn_is_wider_than_the_free_surge_turn(roro, roro_turns):
     speed = roro.speed_from_froude(0.21)
-    held = simulate_manoeuvre(roro, speed, turning_circle=TURN, model="5dof", max_duration=160.0)
+    held = simulate_manoeuvre(roro, speed, turning_circle=TURN, model="5dof", max_duration=200.0)
     assert held.result.states[-1, 6] == pytest.approx(speed)
     assert held.measures.tactical_diameter > roro_turns[1].measures.tactical_diameter
 
@@ -121,3 +122,35 @@ def test_cli_manoeuvre_prints_imo_measures(config_dir):
 def test_cli_manoeuvre_rejects_bad_input_without_traceback(config_dir, args, message):
     result = _cli("manoeuvre", str(config_dir / "ships" / args[0]), *args[1:])
     assert result.returncode == 2 and message in result.stderr and "Traceback" not in result.stderr
+
+
+RADIATION_CASES = [("kvlcc2", 1.179, "6dof", 0.02), ("kvlcc2", 1.179, "5dof", 0.02),
+                   ("sspa2733_roro", None, "5dof", 0.05), ("sspa2733_roro", None, "6dof", 0.05)]
+
+
+@pytest.mark.parametrize("ship_name, speed, model, dt", RADIATION_CASES)
+def test_calm_water_manoeuvres_are_the_mmg_models_with_radiation_on(config_dir, ship_name, speed, model, dt):
+    """Radiation on or off, the calm-water manoeuvres are one model's (physics.model docstring): turning indices
+    within 2 %, zig-zag overshoots within 0.5°. Before the zero-frequency split, radiation on made the KVLCC2's 35°
+    advance 2.72 L instead of 3.08 L and its 20°/20° first overshoot 13.5° instead of 10.4°.
+
+    The KVLCC2 is the 7 m L7 model: dt 0.02 s resolves its kernels (up to 15.7 rad/s); at 0.05 s the second
+    10°/10° overshoot differs by 0.5°."""
+    ship = load_ship(config_dir / "ships" / f"{ship_name}.yaml")
+    speed = speed or ship.speed_from_froude(0.21)
+    runs = {}
+    for radiation in (False, True):
+        options = ModelOptions(radiation=radiation)
+        turn = simulate_manoeuvre(ship, speed, turning_circle=TURN, model=model, dt=dt, options=options).measures
+        zigzag = simulate_manoeuvre(ship, speed, zigzag=math.radians(10.0), model=model, dt=dt,
+                                    options=options).measures
+        runs[radiation] = turn, zigzag
+    (turn_off, zigzag_off), (turn_on, zigzag_on) = runs[False], runs[True]
+    for name in ("advance", "transfer", "tactical_diameter"):
+        print(f"{ship_name} {model} {name}: {getattr(turn_on, name) / ship.length:.4f} L with radiation, "
+              f"{getattr(turn_off, name) / ship.length:.4f} L without")
+        assert getattr(turn_on, name) == pytest.approx(getattr(turn_off, name), rel=0.02), name
+    for name in ("first_overshoot", "second_overshoot"):
+        print(f"{ship_name} {model} 10/10 {name}: {math.degrees(getattr(zigzag_on, name)):.3f}° with radiation, "
+              f"{math.degrees(getattr(zigzag_off, name)):.3f}° without")
+        assert math.degrees(abs(getattr(zigzag_on, name) - getattr(zigzag_off, name))) < 0.5, name

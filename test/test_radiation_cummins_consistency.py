@@ -11,7 +11,7 @@ from ship_sim_ros.analysis.response import regular_wave_response
 from ship_sim_ros.physics.dynamics import Gravity, ShipDynamics, Simulation, dof_indices
 from ship_sim_ros.physics.froude_krylov import FroudeKrylovRestoring
 from ship_sim_ros.physics.hydrostatics import HydrostaticModel, hydrostatics
-from ship_sim_ros.physics.model import radiation_for_speed
+from ship_sim_ros.physics.model import zero_speed_retardation
 from ship_sim_ros.physics.radiation import MemoryForce
 from ship_sim_ros.physics.strip_theory import StripTheory
 from ship_sim_ros.physics.waves import WaveField
@@ -77,7 +77,7 @@ def test_box_barge_heave_decay_includes_added_mass_and_radiation_damping(box_bar
     ship = box_barge
     eq = HydrostaticModel(ship).equilibrium()
     strip = StripTheory(ship, equilibrium=eq)
-    retardation = radiation_for_speed(strip, 0.0)
+    retardation = zero_speed_retardation(strip)
     dt = 0.02
     models = [FroudeKrylovRestoring(ship.body_mesh(), WaveField.calm(), ship.rho), Gravity(ship.mass.mass),
               MemoryForce(retardation, dt)]

@@ -16,6 +16,7 @@ import numpy as np
 
 from ..physics.autopilot import AutopilotController, HeadingAutopilot
 from ..physics.dynamics import ForceModel, Simulation
+from ..physics.hydrostatics import Equilibrium
 from ..physics.model import MODELS, ModelOptions, build_wave_induced_model
 from ..physics.ship import Ship
 from ..physics.waves import WaveField, encounter_frequency, wavenumber
@@ -66,6 +67,28 @@ def motion_statistics(states: np.ndarray, z_equilibrium: float) -> dict[str, Mot
     return {name: MotionStatistics(float(v.mean()), float(v.min()), float(v.max())) for name, v in series.items()}
 
 
+def regular_wave_simulation(ship: Ship, omega: float, relative_heading: float, amplitude: float, speed: float, *,
+                            model: str = "3dof", blocked_dofs: list[int] | None = None, dt: float = 0.05,
+                            options: ModelOptions | None = None, extra_models: list[ForceModel] = (),
+                            initial_roll: float = 0.0, autopilot_gains: tuple[float, float] = (0.88, 0.85)
+                            ) -> tuple[Simulation, Equilibrium]:
+    """The simulation of a regular-wave run (see :func:`regular_wave_response`) at its start, and the equilibrium."""
+    waves = WaveField.regular(amplitude, omega, relative_heading)
+    definition = MODELS[model]
+    built = build_wave_induced_model(ship, waves, speed, dt,
+                                     definition.blocked_dofs if blocked_dofs is None else blocked_dofs,
+                                     options or ModelOptions(), list(extra_models),
+                                     manoeuvring=definition.manoeuvring, free_surge=definition.free_surge)
+    eq = built.equilibrium
+    state = np.zeros(12)
+    state[2], state[3], state[4], state[6] = eq.z, eq.roll + initial_roll, eq.pitch, speed
+    controllers = []
+    if built.rudder is not None:
+        autopilot = HeadingAutopilot(*autopilot_gains, max_rudder=built.rudder.actuator.max_angle)
+        controllers.append(AutopilotController(autopilot, built.rudder))
+    return Simulation(built.dynamics, state, dt=dt, controllers=controllers), eq
+
+
 def regular_wave_response(ship: Ship, omega: float, relative_heading: float, amplitude: float, speed: float, *,
                           model: str = "3dof", blocked_dofs: list[int] | None = None, dt: float = 0.05,
                           options: ModelOptions | None = None,
@@ -83,20 +106,10 @@ def regular_wave_response(ship: Ship, omega: float, relative_heading: float, amp
     omega_e = float(encounter_frequency(omega, k, speed, relative_heading))
     if abs(omega_e) < 1e-3:
         raise ValueError(f"encounter frequency {omega_e:.2e} rad/s is too close to zero for a periodic response")
-    waves = WaveField.regular(amplitude, omega, relative_heading)
-    definition = MODELS[model]
-    built = build_wave_induced_model(ship, waves, speed, dt,
-                                     definition.blocked_dofs if blocked_dofs is None else blocked_dofs,
-                                     options or ModelOptions(), list(extra_models),
-                                     manoeuvring=definition.manoeuvring, free_surge=definition.free_surge)
-    eq = built.equilibrium
-    state = np.zeros(12)
-    state[2], state[3], state[4], state[6] = eq.z, eq.roll + initial_roll, eq.pitch, speed
-    controllers = []
-    if built.rudder is not None:
-        autopilot = HeadingAutopilot(*autopilot_gains, max_rudder=built.rudder.actuator.max_angle)
-        controllers.append(AutopilotController(autopilot, built.rudder))
-    simulation = Simulation(built.dynamics, state, dt=dt, controllers=controllers)
+    simulation, eq = regular_wave_simulation(ship, omega, relative_heading, amplitude, speed, model=model,
+                                             blocked_dofs=blocked_dofs, dt=dt, options=options,
+                                             extra_models=extra_models, initial_roll=initial_roll,
+                                             autopilot_gains=autopilot_gains)
     period = 2.0 * math.pi / abs(omega_e)
     steps_per_block = max(1, int(round(block_periods * period / dt)))
     previous: dict[str, MotionStatistics] | None = None

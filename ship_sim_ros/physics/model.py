@@ -7,9 +7,10 @@ speed and at the roll natural frequency ``ω_φ = sqrt(m g GM / (I44 + A44∞))`
 a fraction of critical damping, ``B44 = 2ζ sqrt(C44 (I44 + A44∞))``). The Ikeda wave part is left out, since
 the memory force carries the radiation damping.
 
-Radiation: the strip-theory coefficients at the run's speed give the retardation functions and A∞ (Ogilvie's
-relation; the median over the frequency grid, at forward speed over its upper half, where the ``U/ω²`` terms
-of Salvesen, Tuck & Faltinsen are small). A∞ joins the rigid-body mass matrix.
+Radiation: the zero-speed strip-theory coefficients give the retardation functions and A∞ (Ogilvie's relation,
+the median over the frequency grid); A∞ joins the rigid-body mass matrix. The forward-speed terms of Salvesen,
+Tuck & Faltinsen enter :class:`MemoryForce` as the Munk moments of the radiated fluid's momentum, acting on the
+wave-frequency motion (its docstring, and docs/radiation.md).
 
 **The unified model** (Koskinen 2012, §4.3.3, eq. 13) adds the manoeuvring model's hull and rudder forces (MMG,
 Yasukawa & Yoshimura 2015; ``physics.manoeuvring``, ``physics.rudder``) in sway, roll and yaw, and with free surge
@@ -22,16 +23,23 @@ the hull resistance and the propeller thrust. The models (:data:`MODELS`):
   revolutions of the run's speed unless the ship file fixes them;
 * ``6dof``: surge free too, with the hull resistance ``R'_0`` and the propeller thrust.
 
-Two choices keep the seakeeping and manoeuvring parts from counting the same physics twice:
+**One manoeuvring model in calm water.** The MMG model (hull derivatives and added masses m_x, m_y, J_z) was
+identified as a whole in steady and slowly varying motion, so the unified model keeps it as the low-frequency
+limit, and strip theory adds only what departs from that limit at wave frequencies. Nothing is counted twice:
 
-* **added mass**: with radiation on, sway, roll and yaw carry the strip-theory A∞ (as the thesis does, §4.3.3.1:
-  Lewis forms by de Jong's method rather than the manoeuvring model's empirical values) and surge, where strip
-  theory has none, the MMG ``m_x``; with radiation off, the MMG ``m_x``, ``m_y`` and ``J_z``;
-* **steady speed terms**: the MMG derivatives ``Y'_v, Y'_r, N'_v, N'_r`` are measured in steady motion, so they
-  already hold the ideal-fluid speed terms ``U A22`` and ``U A24`` (the Munk moment among them) that
-  Salvesen-Tuck-Faltinsen put in ``B∞`` of the sway-yaw and roll-yaw couplings. In the unified model the memory
-  force leaves those ``B∞`` entries out (:class:`MemoryForce` ``steady_manoeuvring_terms=False``), so that a steady
-  drift or turn meets only the manoeuvring forces, and the memory force acts on the wave-frequency motion.
+* **added mass**, sway and yaw (with their coupling): the mass matrix holds ``M + A_MMG + A∞ − A(0)``, with
+  ``A(0) = A∞ − ∫ τ K dτ`` the zero-frequency added mass of the memory model itself
+  (:attr:`MemoryForce.zero_frequency_added_mass`). A motion slow compared with the kernels meets
+  ``M + A_MMG`` (the memory contributes ``A(0) − A∞``); a wave-frequency motion meets ``M + A_MMG + A(ω) − A(0)``
+  and strip theory's damping ``B(ω)``. Surge carries the MMG ``m_x`` (strip theory has none); roll and its
+  couplings, which the MMG model lacks, keep strip theory's ``A∞`` and memory. (The thesis, §4.3.3.1, puts
+  strip theory's values in the mass matrix instead: that pairs the captive-test derivatives with added masses
+  they were not identified with, and turned the KVLCC2's 35° turn 12 % tighter.) Without radiation the mass matrix
+  holds ``M + A_MMG``.
+* **steady speed terms**: the derivatives ``Y'_v, Y'_r, N'_v, N'_r`` were measured in steady motion, so they hold
+  the ideal-fluid lateral Munk moment ``U A22(0) v`` and its yaw-rate counterpart. The memory force's yaw speed
+  moment is taken less its zero-frequency value (:class:`MemoryForce`), so a steady drift or turn meets only the
+  manoeuvring forces.
 """
 
 from __future__ import annotations
@@ -54,7 +62,8 @@ from .ship import Ship
 from .strip_theory import StripTheory
 
 __all__ = ["MODELS", "ModelDefinition", "ModelOptions", "ManoeuvringForces", "WaveInducedModel", "build_model",
-           "build_wave_induced_model", "manoeuvring_forces", "radiation_for_speed", "self_propulsion_revolutions"]
+           "build_wave_induced_model", "manoeuvring_forces", "self_propulsion_revolutions", "wave_frequency_corner",
+           "zero_speed_retardation"]
 
 
 @dataclass(frozen=True)
@@ -76,6 +85,9 @@ MODELS: dict[str, ModelDefinition] = {
     "6dof": ModelDefinition((), manoeuvring=True, free_surge=True),
 }
 """The models of ``ship-sim`` and of scenarios, by name (module docstring)."""
+
+WAVE_FREQUENCY_CORNER_FRACTION = 0.05
+"""The corner of the speed moments' wave-frequency filter as a fraction of the lowest strip-theory frequency."""
 
 
 @dataclass(frozen=True)
@@ -163,25 +175,24 @@ def manoeuvring_forces(ship: Ship, speed: float, free_surge: bool, actuator: Rud
     return ManoeuvringForces(hull, propeller, rudder, revolutions)
 
 
-_HEAVE_PITCH = np.ix_([2, 4], [2, 4])
+def zero_speed_retardation(strip: StripTheory) -> RetardationFunctions:
+    """Retardation functions and A∞ from the zero-speed strip-theory coefficients (a Kramers-Kronig pair).
 
-
-def radiation_for_speed(strip: StripTheory, speed: float) -> RetardationFunctions:
-    """Retardation functions and A∞ at forward speed ``speed`` (encounter frequencies of the strip grid).
-
-    The heave-pitch block is the zero-speed one: its forward-speed terms enter :class:`MemoryForce` as
-    convolutions of displacements (``forward_speed``), which carry STF's ``U/ω²`` terms exactly.
+    The forward-speed terms of Salvesen, Tuck & Faltinsen enter :class:`MemoryForce` as the Munk moments of the
+    radiated fluid's momentum (``forward_speed``), not as kernels: their ``U/ω²`` parts have none.
     """
-    added_mass, damping = strip.coefficients(strip.omega, speed)
-    damping_infinity = strip.damping_infinity(speed)
-    if speed:
-        zero_added, zero_damping = strip.coefficients(strip.omega, 0.0)
-        added_mass[(slice(None), *_HEAVE_PITCH)] = zero_added[(slice(None), *_HEAVE_PITCH)]
-        damping[(slice(None), *_HEAVE_PITCH)] = zero_damping[(slice(None), *_HEAVE_PITCH)]
-        damping_infinity[_HEAVE_PITCH] = 0.0
-    ogilvie = strip.omega >= (np.median(strip.omega) if speed else 0.0)
-    return retardation_functions(strip.omega, added_mass, damping, damping_infinity=damping_infinity,
-                                 ogilvie_frequencies=ogilvie)
+    added_mass, damping = strip.coefficients(strip.omega, 0.0)
+    return retardation_functions(strip.omega, added_mass, damping, damping_infinity=strip.damping_infinity(0.0))
+
+
+def wave_frequency_corner(strip: StripTheory) -> float:
+    """Corner of the wave-frequency filter of the speed moments: :data:`WAVE_FREQUENCY_CORNER_FRACTION` of the
+    lowest tabulated frequency (below the strip-theory grid the coefficients, and the linear method, are undefined)."""
+    return WAVE_FREQUENCY_CORNER_FRACTION * float(strip.omega[0])
+
+
+_MANOEUVRING_BLOCK = np.ix_([1, 5], [1, 5])
+"""Sway and yaw: the DOFs whose zero-frequency added mass is the manoeuvring model's."""
 
 
 def roll_natural_frequency(ship: Ship, roll_inertia: float, equilibrium: Equilibrium) -> float:
@@ -233,9 +244,10 @@ def build_wave_induced_model(ship: Ship, waves, speed: float, dt: float, blocked
     if options.radiation or options.diffraction:
         strip = StripTheory(ship, equilibrium=eq)
     if options.radiation:
-        retardation = radiation_for_speed(strip, speed)
-        models.append(MemoryForce(retardation, dt, steady_manoeuvring_terms=not manoeuvring, forward_speed=speed,
-                                  equilibrium_heave_pitch=(eq.z, eq.pitch)))
+        retardation = zero_speed_retardation(strip)
+        memory = MemoryForce(retardation, dt, forward_speed=speed, equilibrium_pitch=eq.pitch,
+                             corner=wave_frequency_corner(strip))
+        models.append(memory)
         mass = mass + retardation.added_mass_infinity
     if options.diffraction and waves.n_components:
         models.append(DiffractionForce(strip, waves))
@@ -248,7 +260,10 @@ def build_wave_induced_model(ship: Ship, waves, speed: float, dt: float, blocked
         models += [mmg.hull, mmg.rudder] + ([mmg.propeller] if free_surge else [])
         hull_added = mmg.hull.added_mass_matrix()
         if options.radiation:
+            # Zero frequency: the MMG added masses; above it, strip theory's A(ω) − A(0) (module docstring).
             mass[0, 0] += hull_added[0, 0]
+            mass[_MANOEUVRING_BLOCK] += (hull_added[_MANOEUVRING_BLOCK]
+                                         - memory.zero_frequency_added_mass[_MANOEUVRING_BLOCK])
         else:
             mass = mass + hull_added
     models.extend(extra_models)

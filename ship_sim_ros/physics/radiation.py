@@ -225,36 +225,70 @@ def rebuild_coefficients(retardation: RetardationFunctions, omega: np.ndarray) -
     return retardation.added_mass_infinity[None] - sine, retardation.damping_infinity[None] + cosine
 
 
+_CHANNELS = 5
+"""Seakeeping velocities: sway, heave, roll, pitch, yaw (see :func:`_seakeeping_velocities`)."""
+
+
 @numba.njit(cache=True)
-def _history_row(state: np.ndarray, rotation: np.ndarray, pitch_integral: float, equilibrium_heave: float,
-                 equilibrium_pitch: float) -> np.ndarray:
-    """A memory-history row: ``[ẏ_s, ż, φ̇, θ̇, ψ̇, z̃, θ̃, Θ]`` (see :class:`MemoryForce`)."""
+def _seakeeping_velocities(state: np.ndarray, rotation: np.ndarray, forward_speed: float,
+                           equilibrium_pitch: float) -> np.ndarray:
+    """``[v, w, φ̇, θ̇, ψ̇]``: the velocities the zero-speed radiation law acts on (see :class:`MemoryForce`).
+
+    ``v`` is the horizontal velocity of G across the current heading and ``w = ż + U (θ − θ_eq)`` the vertical
+    velocity of G relative to the water that the hull meets at speed U: to first order the body-frame sway and
+    heave velocities, ``v = ẏ − U ψ`` and ``w = ż + U θ`` in the axes of Salvesen, Tuck & Faltinsen (1970).
+    """
     psi = state[5]
-    out = np.empty(8)
+    out = np.empty(_CHANNELS)
     world_x = rotation[0, 0] * state[6] + rotation[0, 1] * state[7] + rotation[0, 2] * state[8]
     world_y = rotation[1, 0] * state[6] + rotation[1, 1] * state[7] + rotation[1, 2] * state[8]
+    world_z = rotation[2, 0] * state[6] + rotation[2, 1] * state[7] + rotation[2, 2] * state[8]
     out[0] = -math.sin(psi) * world_x + math.cos(psi) * world_y
-    out[1] = rotation[2, 0] * state[6] + rotation[2, 1] * state[7] + rotation[2, 2] * state[8]
+    out[1] = world_z + forward_speed * (state[4] - equilibrium_pitch)
     out[2], out[3], out[4] = euler_rates(state[3], state[4], state[9], state[10], state[11])
-    out[5] = state[2] - equilibrium_heave
-    out[6] = state[4] - equilibrium_pitch
-    out[7] = pitch_integral
     return out
 
 
 @numba.njit(cache=True)
-def _memory_body_load(state: np.ndarray, offset: np.ndarray, matrix: np.ndarray, pitch_integral: float,
-                      equilibrium_heave: float, equilibrium_pitch: float) -> np.ndarray:
+def _wave_frequency_step(filter_state: np.ndarray, previous: np.ndarray, velocities: np.ndarray,
+                         transition: np.ndarray, gain: np.ndarray, corner: float, out_state: np.ndarray,
+                         row: np.ndarray) -> None:
+    """One trapezoidal step of the wave-frequency filter of every channel; fills ``row[5:15]`` and ``out_state``.
+
+    Per channel, ``x1' = s − a x1``, ``x2' = x1 − a x2`` (the state of ``1/(p + a)²`` applied to the velocity s, p
+    the Laplace variable); over a step h the trapezoidal rule gives ``x(h) = T_h x(0) + g_h (s(0) + s(h))``. The
+    outputs are the wave-frequency displacement ``d = x1 − a x2 = p/(p + a)² s`` and velocity
+    ``s_w = s − 2a x1 + a² x2 = p²/(p + a)² s``.
+    """
+    for c in range(_CHANNELS):
+        drive = previous[c] + velocities[c]
+        x1 = transition[0, 0] * filter_state[c, 0] + transition[0, 1] * filter_state[c, 1] + gain[0] * drive
+        x2 = transition[1, 0] * filter_state[c, 0] + transition[1, 1] * filter_state[c, 1] + gain[1] * drive
+        out_state[c, 0] = x1
+        out_state[c, 1] = x2
+        row[_CHANNELS + c] = x1 - corner * x2
+        row[2 * _CHANNELS + c] = velocities[c] - 2.0 * corner * x1 + corner * corner * x2
+
+
+@numba.njit(cache=True)
+def _memory_body_load(state: np.ndarray, offset: np.ndarray, matrix: np.ndarray, forward_speed: float,
+                      equilibrium_pitch: float, filter_state: np.ndarray, previous: np.ndarray,
+                      transition: np.ndarray, gain: np.ndarray, corner: float) -> np.ndarray:
     """``−(offset + matrix · row)`` in the seakeeping frame, returned in the body frame (compiled, numba).
 
-    Forces are rotated from the heading-aligned seakeeping axes to the body; moments are Euler-axis moments.
+    ``row`` is the stage's ``[s, d, s_w]``. Forces are rotated from the heading-aligned seakeeping axes to the
+    body; moments are Euler-axis moments.
     """
     rotation = rotation_matrix(state[3], state[4], state[5])
-    row = _history_row(state, rotation, pitch_integral, equilibrium_heave, equilibrium_pitch)
+    row = np.empty(3 * _CHANNELS)
+    velocities = _seakeeping_velocities(state, rotation, forward_speed, equilibrium_pitch)
+    row[:_CHANNELS] = velocities
+    scratch = np.empty((_CHANNELS, 2))
+    _wave_frequency_step(filter_state, previous, velocities, transition, gain, corner, scratch, row)
     local = np.empty(5)
     for i in range(5):
         acc = offset[i]
-        for j in range(8):
+        for j in range(3 * _CHANNELS):
             acc += matrix[i, j] * row[j]
         local[i] = -acc
     psi = state[5]
@@ -275,8 +309,8 @@ def _memory_stage_offsets(kernels: np.ndarray, history: np.ndarray, head: int, r
     The history is kept per coupled (row, column) pair of the kernels: ``kernels`` is (3P, n), the samples of pair
     p for the step start, middle and end in rows p, P + p and 2P + p; ``history`` is the (P, 2n) doubled ring of
     the pairs' history values, newest at column ``head``; pair p adds to row ``rows[p]``; ``first_samples`` (4, P)
-    holds K(0), K(dt/2), K(dt) and K((n − 1) dt) per pair. Only the pairs that a hull couples are read (16 of 40
-    for a port-starboard symmetric one), each as one contiguous dot product.
+    holds K(0), K(dt/2), K(dt) and K((n − 1) dt) per pair. Only the pairs that a hull couples are read, each as
+    one contiguous dot product.
     """
     pairs = rows.size
     n = kernels.shape[1]
@@ -304,86 +338,134 @@ def _memory_stage_offsets(kernels: np.ndarray, history: np.ndarray, head: int, r
         offsets[2, rows[p]] += 0.5 * dt * first_samples[2, p] * history[p, head]
 
 
+def tail_integral(times: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """``G(t) = ∫_t^T g dt`` (trapezoidal) of samples ``values`` (T, ...) on ``times``; ``G(T) = 0``."""
+    steps = 0.5 * np.diff(times).reshape((-1,) + (1,) * (values.ndim - 1)) * (values[1:] + values[:-1])
+    out = np.zeros_like(values, dtype=float)
+    out[:-1] = np.cumsum(steps[::-1], axis=0)[::-1]
+    return out
+
+
+def wave_frequency_filter(corner: float, h: float) -> tuple[np.ndarray, np.ndarray]:
+    """Trapezoidal step ``x(h) = T x(0) + g (s(0) + s(h))`` of ``x1' = s − a x1``, ``x2' = x1 − a x2``."""
+    system = np.array([[-corner, 0.0], [1.0, -corner]])
+    identity = np.eye(2)
+    left = identity - 0.5 * h * system
+    transition = np.linalg.solve(left, identity + 0.5 * h * system)
+    gain = np.linalg.solve(left, np.array([0.5 * h, 0.0]))
+    return np.ascontiguousarray(transition), np.ascontiguousarray(gain)
+
+
 class MemoryForce:
-    """Force model: the radiation memory and B∞ terms of (1), ``−B∞ ẋ − ∫ K(τ) ẋ(t − τ) dτ``.
+    """Force model: the radiation memory ``−∫ K(τ) s(t − τ) dτ`` of (1) and the forward-speed moments.
 
-    ``ẋ`` are the seakeeping-frame velocities of sway, heave, roll, pitch and yaw: the horizontal velocity of G
-    across the current heading, the vertical velocity of G in the world, and the Euler-angle rates. The
-    result is returned in the body frame (forces rotated, moments taken as Euler-axis moments, exact to first
-    order). ``A∞`` belongs in the mass matrix (see ``ShipDynamics``).
+    **Zero-speed law.** ``s = [v, w, φ̇, θ̇, ψ̇]`` are the seakeeping velocities (:func:`_seakeeping_velocities`):
+    the horizontal velocity of G across the current heading, the vertical velocity of G relative to the water
+    met at speed U, ``w = ż + U θ̃``, and the Euler-angle rates. ``K`` are the zero-speed retardation functions;
+    ``A∞`` belongs in the mass matrix, acting on the body accelerations (``ShipDynamics``). The load is returned in
+    the body frame (forces rotated, moments taken as Euler-axis moments, exact to first order).
 
-    The history is a ring buffer of ``N = ceil(T_trunc/dt)`` past velocities, fixed at construction: memory
-    use does not grow with the run. :meth:`advance` must be called after every accepted step (``Simulation``
+    **Forward speed.** Written in ``v`` and ``w`` rather than in the sway and heave of Salvesen, Tuck & Faltinsen's
+    (1970) steadily translating axes (``v = ẏ − U ψ``, ``w = ż + U θ``), every speed term of their Table 1 (no
+    transom terms) cancels except two moments. With ``F⁰ = −(A∞ ṡ + ∫K s)`` the zero-speed loads,
+
+        ΔF5 = −U ∫ F3⁰ dt = U [A∞_3· s + ∫ K_3·(τ) D(t − τ) dτ]
+        ΔF6 = +U ∫ F2⁰ dt = −U [A∞_2· s + ∫ K_2·(τ) D(t − τ) dτ],          D = ∫ s dt,
+
+    the speed times the vertical and lateral momentum of the radiated fluid (the Munk moments of the oscillating
+    hull). In the frequency domain these are exactly STF's ``A35 = A35⁰ − U B33/ω²``, ``B35 = B35⁰ + U A33``,
+    ``A55 = A55⁰ + U² A33/ω²``, ``B55 = B55⁰ + U² B33/ω²``, ``A26 = A26⁰ + U B22/ω²``, ``B26 = B26⁰ − U A22``,
+    ``A66 = A66⁰ + U² A22/ω²``, ... with ``ψ`` and ``θ`` recovered from ``v`` and ``w``; and the time domain meets
+    no ``1/ω²`` singularity, since both are convolutions of bounded kernels with displacements.
+
+    **Why they act on the wave-frequency motion only.** Strip theory is a high-frequency theory: as ω → 0 the
+    ``U/ω²`` terms diverge, and the integral ``D`` of a motion with a mean (a trim in waves, a drift angle, a turn)
+    grows without bound; with the truncated kernel's residue ``ε = ∫K ≠ 0`` the moments then grow like ``U ε D``,
+    a negative stiffness on slow motion (a 3-hour run at Fn 0.21 diverged in pitch). At low frequency the physics
+    they stand for belongs elsewhere, and the two moments are made to vanish there in the way that fits each:
+
+    * **pitch**: the mean trim is the hydrostatic one (no model of squat here). ``s`` and ``D`` are replaced by their
+      wave-frequency parts ``s_w = H(p) s`` and ``d = H(p) s / p``, with the second-order high-pass
+      ``H(p) = p²/(p + a)²`` (``corner`` a, p the Laplace variable). Both filters are stable and proper, so a held
+      heave or pitch gives a load that settles to a constant (the zero-speed law's ``ε w``), and at ``ω ≫ a``,
+      ``H(iω) ≈ 1 − 2a/(iω)``: the moment is STF's to within a phase of ``2a/ω``;
+    * **yaw**: the steady lateral Munk moment ``−U A_2·(0) s`` is part of the manoeuvring derivatives (identified in
+      steady motion; :mod:`.model`), so it is subtracted. With ``G(τ) = ∫_τ^T K_2·`` (so ``∫K_2· * D = ε D − G * s``
+      and ``∫G = A∞ − A(0)``) the moment less its zero-frequency value is
+      ``ΔF6 = −U [(A∞ − A(0)) s − ∫ G(τ) s(t − τ) dτ + ε d]``: zero for any constant velocity (a steady drift or
+      turn), ``−U [A(ω) − A(0) + B̃(ω)/(iω)] s`` at wave frequencies, and a convolution of bounded velocities with a
+      bounded kernel, so nothing grows. The filter takes out only the residue's ``ε D``.
+
+    Alternatives considered: a high-pass on the yaw moment too passes the Munk moment at manoeuvring frequencies
+    unless its corner lies below them, where it no longer separates them from low encounter frequencies (with a
+    at 5 % of the lowest strip frequency, the KVLCC2 model's 10°/10° overshoot went from 5° to 41°); a leaky
+    (first-order) integral ``D = s/(p + a)`` leaves a constant pitch offset with a
+    moment ``U² (A33∞ + ∫K33/a) θ``, set by the truncation residue ``∫K33`` of the kernel and by a, so it is not
+    a physical stiffness; the speed-dependent STF kernel, ``(2/π) ∫ (B(ω, U) − B∞) cos ωt dω``, does not exist,
+    since ``U² B33/ω²`` is not integrable at ω = 0 (and A(ω, U), B(ω, U) are no Kramers-Kronig pair).
+
+    The history is a ring buffer of ``N = ceil(T_trunc/dt)`` past values of ``s`` and ``d``, fixed at construction:
+    memory use does not grow with the run. :meth:`advance` must be called after every accepted step (``Simulation``
     does it); the model then knows the step points, and an RK4 stage at ``t_k + h`` combines the stored history
-    with the stage's own velocity.
+    with the stage's own velocity (the filter is stepped to the stage by the same trapezoidal rule).
 
-    ``steady_manoeuvring_terms=False`` drops the Salvesen-Tuck-Faltinsen ``B∞`` entries ``B26 = −U A22``,
-    ``B62 = U A22``, ``B46 = −U A24``, ``B64 = U A24``, for a unified model whose manoeuvring derivatives carry them.
-    Since the kernel vanishes on average (``B̃(0) = 0``), a steady sway or yaw velocity then gives no memory load.
-
-    **Heave-pitch speed terms** (``forward_speed`` U > 0, with ``retardation`` built from the zero-speed heave-pitch
-    block, as :func:`ship_sim_ros.physics.model.radiation_for_speed` does). STF's ``A35 = A35⁰ − U B33/ω²``,
-    ``B35 = B35⁰ + U A33``, ``A53 = A53⁰ + U B33/ω²``, ``B53 = B53⁰ − U A33``, ``A55 = A55⁰ + U² A33/ω²``,
-    ``B55 = B55⁰ + U² B33/ω²`` are not a Kramers-Kronig pair (the ``1/ω²`` factors), so a kernel of velocities
-    cannot carry them. With ``Z33 = −ω²A33 − iωB33`` the speed parts are ``ΔZ35 = U Z33/(−iω)``,
-    ``ΔZ53 = −U Z33/(−iω)``, ``ΔZ55 = −U² Z33/(−iω)²``: the zero-speed heave law applied to the pitch angle, the
-    heave displacement and the time integral of the pitch angle. Exactly, in the time domain,
-
-        ΔF3 = −U [A33∞ θ̇ + ∫K33(τ) θ̃(t−τ) dτ]
-        ΔF5 = U [A33∞ ż + ∫K33(τ) z̃(t−τ) dτ] + U² [A33∞ θ̃ + ∫K33(τ) Θ(t−τ) dτ],     Θ = ∫θ̃ dt,
-
-    with z̃, θ̃ the heave and pitch from the calm-water equilibrium. The history holds these three displacements
-    next to the five velocities. The term ``−U A33∞ θ̇`` is not added here: A∞ multiplies the body accelerations
-    in ``ShipDynamics``, and with ``ẇ = z̈ + U q`` (surge U, small angles) the equation of motion already holds
-    ``−U A33∞ q`` in heave, and also ``−U A53∞ q`` in pitch, which STF does not have and which is cancelled here.
-    With these, the time domain reproduces the linear method at speed (test_radiation_cummins_consistency.py).
+    Attributes:
+        zero_frequency_added_mass: (6, 6) ``A(0) = A∞ − ∫ τ K dτ`` as the history sum takes it, the added mass
+            that a motion slow compared with the kernels meets (:mod:`.model` gives the manoeuvring model's there).
     """
 
     name = "memory"
     _DOFS = np.array([1, 2, 3, 4, 5])
 
-    _STEADY_MANOEUVRING_ENTRIES = ((0, 4), (4, 0), (2, 4), (4, 2))
-    """(row, column) of B∞ in [sway, heave, roll, pitch, yaw] that hold STF's ``U A22`` and ``U A24`` terms."""
+    _HISTORY_COLUMNS = 2 * _CHANNELS
+    """History columns: the five seakeeping velocities s, then their wave-frequency displacements d."""
 
-    _COLUMNS = 8
-    """History columns: the five seakeeping velocities, then heave z̃, pitch θ̃ and Θ = ∫θ̃ dt."""
-
-    def __init__(self, retardation: RetardationFunctions, dt: float, steady_manoeuvring_terms: bool = True,
-                 forward_speed: float = 0.0, equilibrium_heave_pitch: tuple[float, float] = (0.0, 0.0)) -> None:
+    def __init__(self, retardation: RetardationFunctions, dt: float, forward_speed: float = 0.0,
+                 equilibrium_pitch: float = 0.0, corner: float | None = None) -> None:
         self.dt = float(dt)
         n = max(2, int(math.ceil(retardation.truncation_time / self.dt)) + 1)
         self.length = n
         dofs = self._DOFS
-        c = self._COLUMNS
+        c = self._HISTORY_COLUMNS
         u = float(forward_speed)
+        if u and not (corner is not None and 0.0 < corner < math.pi / self.dt):
+            raise ValueError(f"the forward-speed moments need a wave-frequency corner in (0, π/dt), found {corner}")
         self.forward_speed = u
-        self.equilibrium_heave_pitch = (float(equilibrium_heave_pitch[0]), float(equilibrium_heave_pitch[1]))
+        self.equilibrium_pitch = float(equilibrium_pitch)
+        self.corner = float(corner or 0.0)
         grid = np.arange(n) * self.dt
+        # G(τ) = ∫_τ^T K of the sway row, and the truncation residue ε = G(0) = ∫K (zero for the exact kernel).
+        sway_tail = tail_integral(retardation.times, retardation.kernels[:, 1, dofs])
+        residue = sway_tail[0]
 
         def sampled(times: np.ndarray) -> np.ndarray:
             k = retardation.sample(times)
             out = np.zeros((times.size, 5, c))
-            out[:, :, :5] = k[:, dofs][:, :, dofs]
-            k33 = k[:, 2, 2]
-            out[:, 1, 6] = u * k33  # heave from the pitch angle
-            out[:, 3, 5] = -u * k33  # pitch from the heave displacement
-            out[:, 3, 7] = -u * u * k33  # pitch from the time integral of the pitch angle
+            out[:, :, :_CHANNELS] = k[:, dofs][:, :, dofs]
+            # Pitch: + U K_3· * d. Yaw: + U G_2· * s (see the docstring).
+            out[:, 3, _CHANNELS:] = -u * k[:, 2, dofs]
+            for j in range(_CHANNELS):
+                out[:, 4, j] -= u * np.interp(times, retardation.times, sway_tail[:, j], right=0.0)
             return out
 
         full = sampled(grid)
         half = sampled(grid + 0.5 * self.dt)
         weights = np.ones(n)
         weights[0] = weights[-1] = 0.5
-        # History sums for a stage at t_k + h, h in {0, dt/2, dt}: dt Σ_j c_j K(h + j dt) ẋ_{k−j}.
+        # A(0) = A∞ − ∫ τ K dτ as this model's history sum takes it: the added mass that a slowly accelerating
+        # motion meets (∫ K(τ) ẋ(t − τ) dτ ≈ ẋ ∫K − ẍ ∫ τ K dτ; Ogilvie's relation (3) at ω → 0).
+        self.zero_frequency_added_mass: np.ndarray = retardation.added_mass_infinity - self.dt * np.einsum(
+            "j,j,jab->ab", weights, grid, retardation.sample(grid))
+        # History sums for a stage at t_k + h, h in {0, dt/2, dt}: dt Σ_j c_j K(h + j dt) x_{k−j}.
         kernels = {
             0: self.dt * weights[:, None, None] * full,
             1: self.dt * weights[:, None, None] * half,
             2: self.dt * weights[:, None, None] * np.concatenate([full[1:], np.zeros((1, 5, c))]),
         }
-        self._k0 = full[0]
-        self._k_half = half[0]
-        self._k_full = full[1] if n > 1 else np.zeros((5, c))
-        self._k_last = full[-1]
+        k0 = full[0]
+        k_half = half[0]
+        k_full = full[1] if n > 1 else np.zeros((5, c))
+        k_last = full[-1]
         # The history is kept per (row, column) pair that a kernel couples: (3P, n) kernels, (4, P) first samples.
         coupled = np.argwhere(np.any([np.abs(k).max(axis=0) > 0.0 for k in (full, half)], axis=0))
         self._pair_rows = np.ascontiguousarray(coupled[:, 0], dtype=np.int64)
@@ -392,58 +474,71 @@ class MemoryForce:
         self._pair_kernels = np.ascontiguousarray(
             np.vstack([kernels[stage][:, rows, columns].T for stage in (0, 1, 2)]))
         self._first_samples = np.ascontiguousarray(
-            np.stack([m[rows, columns] for m in (self._k0, self._k_half, self._k_full, self._k_last)]))
+            np.stack([m[rows, columns] for m in (k0, k_half, k_full, k_last)]))
         self._end_sum = np.zeros(5)
-        self.damping_infinity = np.zeros((5, c))
-        self.damping_infinity[:, :5] = retardation.damping_infinity[np.ix_(dofs, dofs)]
-        if not steady_manoeuvring_terms:
-            # A manoeuvring model's steady derivatives already hold these terms (physics.model docstring).
-            for i, j in self._STEADY_MANOEUVRING_ENTRIES:
-                self.damping_infinity[i, j] = 0.0
-        if u:
-            a33 = retardation.added_mass_infinity[2, 2]
-            self.damping_infinity[3, 1] -= u * a33
-            self.damping_infinity[3, 6] -= u * u * a33
-            # A∞ acts on body accelerations: with ẇ = z̈ + U q the equation of motion itself carries −U A33∞ q in
-            # heave (STF's B35∞ = U A33∞, so it is not added here) and −U A53∞ q in pitch, which STF has not.
-            self.damping_infinity[3, 3] -= u * retardation.added_mass_infinity[4, 2]
-        # Per stage (h = 0, dt/2, dt): the matrix of the stage's own history row, B∞ + h/2 K(0), and the rest.
-        self._stage_matrices = np.stack([self.damping_infinity + (0.25 * stage * self.dt) * self._k0
-                                         for stage in range(3)])
+        # The stage's own row [s, d, s_w]: B∞ on s (zero-speed kernels: none), h/2 K(0) on s and d, and the speed
+        # moments' A∞ terms on s_w: + U A∞_3· s_w in pitch, − U A∞_2· s_w in yaw.
+        a_inf = retardation.added_mass_infinity
+        b_inf = retardation.damping_infinity[np.ix_(dofs, dofs)]
+        # ∫G = A∞ − A(0), taken with the history sum's own weights so that a constant s cancels exactly.
+        tail_sum = self.dt * np.array([weights @ np.interp(grid, retardation.times, sway_tail[:, j], right=0.0)
+                                       for j in range(_CHANNELS)])
+        self._stage_matrices = np.zeros((3, 5, 3 * _CHANNELS))
+        for stage in range(3):
+            self._stage_matrices[stage, :, :_CHANNELS] = b_inf
+            self._stage_matrices[stage, :, :c] += (0.25 * stage * self.dt) * k0
+            self._stage_matrices[stage, 3, c:] = -u * a_inf[2, dofs]  # + U A∞_3· s_w in pitch
+            self._stage_matrices[stage, 4, :_CHANNELS] += u * tail_sum  # − U (A∞ − A(0))_2· s in yaw
+            self._stage_matrices[stage, 4, _CHANNELS:c] = u * residue  # − U ε_2· d in yaw
         self._stage_offsets = np.zeros((3, 5))
+        # Filter steps to the three stages (h = 0, dt/2, dt).
+        self._filters = [wave_frequency_filter(self.corner, 0.5 * stage * self.dt) for stage in range(3)]
         # Doubled ring buffer of the pairs' history values: the window [head, head + n) is contiguous, newest first.
         self._history = np.zeros((self._pair_rows.size, 2 * n))
         self._head = n
         self._t_last: float | None = None
-        self._pitch_integral = 0.0
-        self._pitch_last = 0.0
+        self._filter_state = np.zeros((_CHANNELS, 2))
+        self._velocities = np.zeros(_CHANNELS)
+        self._row = np.zeros(3 * _CHANNELS)
 
-    def _row(self, state: np.ndarray, pitch_integral: float) -> np.ndarray:
+    def velocities(self, state: np.ndarray) -> np.ndarray:
+        """The seakeeping velocities ``s`` of a 12-state."""
         rotation = rotation_matrix(state[3], state[4], state[5])
-        return _history_row(state, rotation, pitch_integral, *self.equilibrium_heave_pitch)
+        return _seakeeping_velocities(state, rotation, self.forward_speed, self.equilibrium_pitch)
 
     def _update_stage_offsets(self, restart: bool = False) -> None:
         """The parts of the three stages' loads that the stage's own velocity does not change, once per step.
 
-        A stage at ``t_k + h`` loads ``−(offset_h + (B∞ + h/2 K(0)) ẋ)`` with
-        ``offset_h = dt Σ_j c_j K(h + j dt) ẋ_{k−j} + h/2 K(h) ẋ_k`` (h = 0: the history sum alone), and the
+        A stage at ``t_k + h`` loads ``−(offset_h + M_h [s, d, s_w])`` with
+        ``offset_h = dt Σ_j c_j K(h + j dt) x_{k−j} + h/2 K(h) x_k`` (h = 0: the history sum alone), and the
         history is fixed between accepted steps, so the long sums are taken once per step, not once per stage.
         Except after a restart, the step-start sum is the previous step's end sum re-weighted at its ends:
-        ``S_0(k+1) = S_dt(k) + dt/2 [K(0) ẋ_{k+1} + K(dt) ẋ_k − K((n−1) dt) ẋ_{k+2−n}]``.
+        ``S_0(k+1) = S_dt(k) + dt/2 [K(0) x_{k+1} + K(dt) x_k − K((n−1) dt) x_{k+2−n}]``.
         """
         _memory_stage_offsets(self._pair_kernels, self._history, self._head, self._pair_rows, self._first_samples,
                               self.dt, self._end_sum, restart, self._stage_offsets, self._end_sum)
 
-    def _record(self, row: np.ndarray) -> None:
-        pairs = row[self._pair_columns]
+    def _record(self) -> None:
+        pairs = self._row[self._pair_columns]
         self._history[:, self._head] = pairs
         self._history[:, self._head + self.length] = pairs
 
     def reset(self, state: np.ndarray, t: float) -> None:
-        """Start the history at ``t`` with the motion of ``state`` having lasted forever (Θ = 0)."""
-        self._pitch_integral = 0.0
-        self._pitch_last = float(state[4] - self.equilibrium_heave_pitch[1])
-        self._history[:] = self._row(state, 0.0)[self._pair_columns][:, None]
+        """Start the history at ``t`` with the motion of ``state`` having lasted forever.
+
+        A velocity held forever has no wave-frequency part: the filter starts at its steady state for ``s``
+        (``x1 = s/a``, ``x2 = s/a²``), where ``d = s_w = 0``.
+        """
+        s = self.velocities(state)
+        self._velocities[:] = s
+        if self.corner > 0.0:
+            self._filter_state[:, 0] = s / self.corner
+            self._filter_state[:, 1] = s / self.corner**2
+        else:
+            self._filter_state[:] = 0.0
+        self._row[:_CHANNELS] = s
+        self._row[_CHANNELS:] = 0.0
+        self._history[:] = self._row[self._pair_columns][:, None]
         self._head = self.length
         self._t_last = float(t)
         self._update_stage_offsets(restart=True)
@@ -457,15 +552,18 @@ class MemoryForce:
         if self._head < 0:
             self._history[:, self.length:] = self._history[:, : self.length]
             self._head = self.length - 1
-        pitch = float(state[4] - self.equilibrium_heave_pitch[1])
-        self._pitch_integral += 0.5 * (float(t) - self._t_last) * (self._pitch_last + pitch)
-        self._pitch_last = pitch
-        self._record(self._row(state, self._pitch_integral))
+        s = self.velocities(state)
+        transition, gain = self._filters[2]
+        self._row[:_CHANNELS] = s
+        _wave_frequency_step(self._filter_state, self._velocities, s, transition, gain, self.corner,
+                             self._filter_state, self._row)
+        self._velocities[:] = s
+        self._record()
         self._t_last = float(t)
         self._update_stage_offsets()
 
-    def _stage(self, t: float) -> tuple[int, float]:
-        """The RK4 stage (0: the step's start, 1: its middle, 2: its end) of a load at ``t``, and ``t − t_k``."""
+    def _stage(self, t: float) -> int:
+        """The RK4 stage (0: the step's start, 1: its middle, 2: its end) of a load at ``t``."""
         if self._t_last is None:
             raise ValueError("memory force evaluated before its history was started (reset)")
         h = t - self._t_last
@@ -473,13 +571,13 @@ class MemoryForce:
         if not (0 <= stage <= 2 and abs(h - 0.5 * stage * self.dt) < 1e-6 * self.dt):
             raise ValueError(f"memory force evaluated at t = {t} s, off the fixed-step grid of its history "
                              f"(last step {self._t_last} s, dt {self.dt} s): the convolution needs a fixed step")
-        return stage, h
+        return stage
 
     def force(self, state: np.ndarray, t: float) -> np.ndarray:
         if self._t_last is None:
             self.reset(state, t)
-        stage, h = self._stage(t)
-        pitch = state[4] - self.equilibrium_heave_pitch[1]
-        pitch_integral = self._pitch_integral + 0.5 * h * (self._pitch_last + pitch)
-        return _memory_body_load(state, self._stage_offsets[stage], self._stage_matrices[stage], pitch_integral,
-                                 *self.equilibrium_heave_pitch)
+        stage = self._stage(t)
+        transition, gain = self._filters[stage]
+        return _memory_body_load(state, self._stage_offsets[stage], self._stage_matrices[stage], self.forward_speed,
+                                 self.equilibrium_pitch, self._filter_state, self._velocities, transition, gain,
+                                 self.corner)
