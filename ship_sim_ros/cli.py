@@ -305,7 +305,7 @@ def _cmd_rao(args: argparse.Namespace) -> int:
 
 
 def _cmd_manoeuvre(args: argparse.Namespace) -> int:
-    from .analysis.manoeuvres import TurningCircleMeasures, simulate_manoeuvre
+    from .analysis.manoeuvres import TurningCircleMeasures, manoeuvre_time_step, simulate_manoeuvre
     from .physics.model import ModelOptions
     from .ship_file import load_ship
 
@@ -324,15 +324,16 @@ def _cmd_manoeuvre(args: argparse.Namespace) -> int:
         speed = _ship_speed(ship, args.froude, args.speed_mps)
     if not speed > 0:
         raise CliError(f"approach speed: expected a speed > 0, found {speed}")
-    if not (math.isfinite(args.dt) and 0 < args.dt <= 1.0):
+    if args.dt is not None and not (math.isfinite(args.dt) and 0 < args.dt <= 1.0):
         raise CliError(f"--dt: expected a time step in (0, 1] s, found {args.dt}")
     options = ModelOptions(radiation=not args.no_radiation, diffraction=False, roll_damping=True)
     kind = "turning_circle" if args.turning_circle is not None else "zigzag"
-    run = simulate_manoeuvre(ship, speed, model=args.model, dt=args.dt, options=options,
-                             **{kind: math.radians(angle)})
+    dt = manoeuvre_time_step(ship) if args.dt is None else args.dt
+    run = simulate_manoeuvre(ship, speed, model=args.model, dt=dt, options=options, **{kind: math.radians(angle)})
     m = run.measures
     out: dict = {"ship": ship.name, "manoeuvre": kind, "rudder_deg": angle, "model": args.model,
                  "radiation": not args.no_radiation, "approach_speed_mps": speed, "length_m": ship.length,
+                 "time_step_s": dt,
                  "propeller_rps": run.revolutions, "duration_s": float(run.result.times[-1])}
     if isinstance(m, TurningCircleMeasures):
         for name, value in (("advance", m.advance), ("transfer", m.transfer),
@@ -575,8 +576,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--model", choices=("5dof", "6dof"), default="6dof",
                    help="6dof: free surge, the ship slows in the turn (default); 5dof: speed held (thesis)")
     p.add_argument("--no-radiation", action="store_true",
-                   help="MMG added masses instead of strip-theory A-infinity and the memory force")
-    p.add_argument("--dt", type=float, default=0.05, help="time step [s]")
+                   help="no memory force: the MMG added masses alone (with radiation: the same at zero frequency, "
+                        "plus strip theory's frequency-dependent part; docs/radiation.md)")
+    p.add_argument("--dt", type=float, default=None,
+                   help="time step [s]; default 0.05 s, or less where the radiation kernels need it")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(handler=_cmd_manoeuvre)
 

@@ -124,26 +124,25 @@ def test_cli_manoeuvre_rejects_bad_input_without_traceback(config_dir, args, mes
     assert result.returncode == 2 and message in result.stderr and "Traceback" not in result.stderr
 
 
-RADIATION_CASES = [("kvlcc2", 1.179, "6dof", 0.02), ("kvlcc2", 1.179, "5dof", 0.02),
-                   ("sspa2733_roro", None, "5dof", 0.05), ("sspa2733_roro", None, "6dof", 0.05)]
+RADIATION_CASES = [("kvlcc2", 1.179, "6dof"), ("kvlcc2", 1.179, "5dof"), ("sspa2733_roro", None, "5dof"),
+                   ("sspa2733_roro", None, "6dof")]
 
 
-@pytest.mark.parametrize("ship_name, speed, model, dt", RADIATION_CASES)
-def test_calm_water_manoeuvres_are_the_mmg_models_with_radiation_on(config_dir, ship_name, speed, model, dt):
+@pytest.mark.parametrize("ship_name, speed, model", RADIATION_CASES)
+def test_calm_water_manoeuvres_are_the_mmg_models_with_radiation_on(config_dir, ship_name, speed, model):
     """Radiation on or off, the calm-water manoeuvres are one model's (physics.model docstring): turning indices
     within 2 %, zig-zag overshoots within 0.5°. Before the zero-frequency split, radiation on made the KVLCC2's 35°
     advance 2.72 L instead of 3.08 L and its 20°/20° first overshoot 13.5° instead of 10.4°.
 
-    The KVLCC2 is the 7 m L7 model: dt 0.02 s resolves its kernels (up to 15.7 rad/s); at 0.05 s the second
-    10°/10° overshoot differs by 0.5°."""
+    The default step resolves the kernels: 0.02 s for the 7 m KVLCC2 model (they reach 15.7 rad/s), where 0.05 s
+    leaves its second 10°/10° overshoot 0.5° off."""
     ship = load_ship(config_dir / "ships" / f"{ship_name}.yaml")
     speed = speed or ship.speed_from_froude(0.21)
     runs = {}
     for radiation in (False, True):
         options = ModelOptions(radiation=radiation)
-        turn = simulate_manoeuvre(ship, speed, turning_circle=TURN, model=model, dt=dt, options=options).measures
-        zigzag = simulate_manoeuvre(ship, speed, zigzag=math.radians(10.0), model=model, dt=dt,
-                                    options=options).measures
+        turn = simulate_manoeuvre(ship, speed, turning_circle=TURN, model=model, options=options).measures
+        zigzag = simulate_manoeuvre(ship, speed, zigzag=math.radians(10.0), model=model, options=options).measures
         runs[radiation] = turn, zigzag
     (turn_off, zigzag_off), (turn_on, zigzag_on) = runs[False], runs[True]
     for name in ("advance", "transfer", "tactical_diameter"):

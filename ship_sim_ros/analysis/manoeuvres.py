@@ -64,6 +64,7 @@ from ..physics.model import self_propulsion_revolutions as physics_self_propulsi
 from ..physics.propeller import PropellerForce, PropellerParameters, propeller_load_kernel, propeller_wake
 from ..physics.rudder import RudderActuator, RudderForce, RudderParameters, rudder_load_kernel, steering_gear_step
 from ..physics.ship import Ship
+from ..physics.strip_theory import default_frequency_grid
 from ..physics.waves import WaveField
 
 __all__ = [
@@ -83,6 +84,7 @@ __all__ = [
     "RudderScheduleController",
     "ManoeuvreRun",
     "simulate_manoeuvre",
+    "manoeuvre_time_step",
 ]
 
 RudderSchedule = Callable[[float, np.ndarray], float]
@@ -631,8 +633,14 @@ class ManoeuvreRun:
     revolutions: float
 
 
+def manoeuvre_time_step(ship: Ship, longest: float = 0.05) -> float:
+    """``min(longest, π / (10 ω_N))``: 20 RK4 steps in the period of the highest frequency ω_N of the ship's strip-
+    theory grid, so that the step resolves the radiation kernels (a 7 m model's reach 15.7 rad/s: 0.02 s)."""
+    return min(longest, math.pi / (10.0 * float(default_frequency_grid(ship)[-1])))
+
+
 def simulate_manoeuvre(ship: Ship, speed: float, *, turning_circle: float | None = None,
-                       zigzag: float | None = None, model: str = "6dof", dt: float = 0.05,
+                       zigzag: float | None = None, model: str = "6dof", dt: float | None = None,
                        max_duration: float | None = None, t_execute: float = 0.0,
                        options: ModelOptions | None = None) -> ManoeuvreRun:
     """A turning circle or zig-zag (IMO MSC.137(76)) in calm water with the unified model of ``physics.model``.
@@ -645,6 +653,7 @@ def simulate_manoeuvre(ship: Ship, speed: float, *, turning_circle: float | None
         zigzag: rudder angle = heading deviation of a zig-zag test [rad] (10° for 10°/10°), first to starboard;
             the run lasts until the fifth execute or ``max_duration``.
         model: ``5dof`` (speed held, as the thesis) or ``6dof`` (free surge: the ship slows in the turn).
+        dt: time step [s]; default :func:`manoeuvre_time_step`.
         max_duration: default ``60 L / U``.
 
     Measures are taken at midships (IMO), from the execute at ``t_execute``.
@@ -655,6 +664,7 @@ def simulate_manoeuvre(ship: Ship, speed: float, *, turning_circle: float | None
         raise ValueError(f"manoeuvres need the manoeuvring forces: model 5dof or 6dof, found '{model}'")
     if not speed > 0:
         raise ValueError(f"approach speed must be positive, found {speed}")
+    dt = manoeuvre_time_step(ship) if dt is None else dt
     built = build_model(ship, WaveField.calm(), speed, dt, model, options)
     eq = built.equilibrium
     state = np.zeros(12)
