@@ -1,8 +1,9 @@
 """Helpers for the node tests: node processes over real DDS and an in-test probe node that waits on conditions.
 
-Every test gets its own ROS domain id (the node tests of the simulator, autopilot and closed loop use 20-59) and
-discovery limited to this machine. Nothing here sleeps for a fixed time: :meth:`Probe.wait_for` spins the probe's
-executor until a condition holds or a timeout expires (then the test fails with the processes' output).
+Every test gets its own ROS domain id (:func:`ros_test_support.reserve_domain_id`, unique on this machine) and
+discovery limited to this machine; node processes get stdin from /dev/null. Nothing here sleeps for a fixed time:
+:meth:`Probe.wait_for` spins the probe's executor until a condition holds or a timeout expires (then the test fails
+with the processes' output).
 """
 
 from __future__ import annotations
@@ -58,8 +59,8 @@ class NodeProcess:
         command += [*extra, *ros_arguments(namespace, params)]
         self.command = command
         self._log = open(self.log_path, "wb")
-        self.process = subprocess.Popen(command, stdout=self._log, stderr=subprocess.STDOUT, cwd=ROOT,
-                                        env=ros_environment(domain_id))
+        self.process = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=self._log, stderr=subprocess.STDOUT,
+                                        cwd=ROOT, env=ros_environment(domain_id))
 
     def output(self) -> str:
         """Everything the process printed so far (it writes the file directly)."""
@@ -85,7 +86,7 @@ def run_to_exit(target: str, domain_id: int, params: dict[str, Any] | None = Non
                 timeout: float = 30.0) -> subprocess.CompletedProcess:
     """Run a node that is expected to exit by itself (bad parameters); its output captured."""
     command = [sys.executable, "-m", target, *extra, *ros_arguments(None, params)]
-    return subprocess.run(command, capture_output=True, text=True, timeout=timeout, cwd=ROOT,
+    return subprocess.run(command, stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=timeout, cwd=ROOT,
                           env=ros_environment(domain_id))
 
 

@@ -1,23 +1,76 @@
 """Helpers for the node tests: an isolated ROS environment, node processes, an in-test rclpy probe node.
 
-Each test gets its own ``ROS_DOMAIN_ID`` and ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``, so tests (and other
-test files) never see each other's topics. Waiting is always on a condition with a timeout, never a fixed sleep.
+Each test gets its own ``ROS_DOMAIN_ID`` (:func:`reserve_domain_id`: one that no other test run on this machine
+holds) and ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``, so tests, test files and test runs never see each other's
+topics. Node processes start with stdin from /dev/null, as under cron, systemd, CI or ``pytest`` itself. Waiting
+is always on a condition with a timeout, never a fixed sleep.
 """
 
 from __future__ import annotations
 
+import fcntl
 import os
 import subprocess
 import sys
+import tempfile
 import threading
 import time
+from collections import deque
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
 REPO = Path(__file__).resolve().parent.parent
 _STARTED: list[subprocess.Popen] = []
+
+DOMAIN_IDS = range(1, 86)
+"""The ROS domain ids the node tests draw from: not 0 (everyone's default), nor the benchmarks' (86-89) and the
+demo's own choice (90-101); ROS 2 recommends 0-101 on Linux."""
+DOMAIN_LOCKS = Path(tempfile.gettempdir()) / "ship_sim_ros_test_domains"
+"""One lock file per domain id: a test process holds ``flock`` on the ids it uses; the kernel drops the locks when
+the process ends, however it ends."""
+HELD_DOMAINS_MAX = 12
+"""A test process holds at most this many ids; after that it reuses its own, oldest first (tests long finished,
+their node processes stopped), so about seven test runs can share one machine."""
+_held: deque[tuple[int, IO[bytes]]] = deque()
+
+
+def _try_lock(domain_id: int) -> IO[bytes] | None:
+    DOMAIN_LOCKS.mkdir(exist_ok=True)
+    handle = open(DOMAIN_LOCKS / f"{domain_id}.lock", "ab")  # close-on-exec: node processes do not inherit it
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        handle.close()
+        return None
+    return handle
+
+
+def reserve_domain_id() -> int:
+    """A ROS domain id for one test, held by this process so that no other test run on this machine uses it.
+
+    Each call gives an id no test has used before in this process while fewer than :data:`HELD_DOMAINS_MAX` are
+    held, else the one this process has held longest. The search for a free id starts at an offset derived from
+    the process id, so concurrent runs rarely contend for the same lock.
+    """
+    if len(_held) < HELD_DOMAINS_MAX:
+        held = {domain_id for domain_id, _ in _held}
+        count = len(DOMAIN_IDS)
+        start = os.getpid() % count
+        for k in range(count):
+            domain_id = DOMAIN_IDS[(start + k) % count]
+            if domain_id in held:
+                continue
+            handle = _try_lock(domain_id)
+            if handle is not None:
+                _held.append((domain_id, handle))
+                return domain_id
+    if not _held:
+        raise RuntimeError(f"no free ROS domain id in {DOMAIN_IDS.start}-{DOMAIN_IDS.stop - 1}: other test runs hold "
+                           f"them all (lock files in {DOMAIN_LOCKS})")
+    _held.rotate(-1)  # the oldest goes to the back: it is the newest use now
+    return _held[-1][0]
 
 
 def ros_environment(domain_id: int) -> dict[str, str]:
@@ -37,8 +90,8 @@ def start_node(module: str, ros_args: Sequence[str], domain_id: int, args: Seque
     command = [sys.executable, "-m", f"ship_sim_ros.nodes.{module}", *args]
     if ros_args:
         command += ["--ros-args", *ros_args]
-    process = subprocess.Popen(command, env=ros_environment(domain_id), cwd=cwd or REPO, stdout=subprocess.PIPE,
-                               stderr=subprocess.PIPE, text=True)
+    process = subprocess.Popen(command, env=ros_environment(domain_id), cwd=cwd or REPO, stdin=subprocess.DEVNULL,
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     _STARTED.append(process)
     return process
 
