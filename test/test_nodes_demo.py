@@ -1,7 +1,8 @@
 """``ship-sim demo``: three node processes, an MCAP log, a summary read back from it, and a PNG plot.
 
-Domain id 50. The demo runs in lockstep, so its summary must equal the statistics of the offline run of the same
-scenario with the library autopilot.
+Each test its own domain id (``reserve_domain_id``). The demo runs in lockstep, so its summary must equal the
+statistics of the offline run of the same scenario with the library autopilot. It is started with stdin from
+/dev/null, as cron, systemd, nohup, docker and CI start it.
 """
 
 from __future__ import annotations
@@ -15,7 +16,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 from ros_harness import DATA, ROOT, ros_environment
+from ros_test_support import reserve_domain_id, wait_for
 
+from ship_sim_ros.nodes import demo
 from ship_sim_ros.scenario import build_simulation, load_scenario
 
 pytest.importorskip("rclpy")
@@ -38,12 +41,18 @@ def offline_statistics(duration: float) -> dict[str, float]:
             "mean_heading_error_deg": math.degrees(errors.mean()), "max_rudder_deg": math.degrees(np.abs(rudder).max())}
 
 
+def run_demo(*args: str, timeout: float = 120.0) -> subprocess.CompletedProcess:
+    """``ship-sim demo ARGS`` in its own domain, with stdin from /dev/null; output captured."""
+    domain = reserve_domain_id()
+    return subprocess.run([sys.executable, "-m", "ship_sim_ros.cli", "demo", *args, "--domain-id", str(domain)],
+                          stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=timeout, cwd=ROOT,
+                          env=ros_environment(domain))
+
+
 def test_demo_records_summarizes_and_plots(tmp_path):
     duration = 6.0
     out = tmp_path / "demo"
-    result = subprocess.run([sys.executable, "-m", "ship_sim_ros.cli", "demo", "--duration", str(duration), "--out",
-                             str(out), "--scenario", str(BARGE), "--domain-id", "50", "--json"],
-                            capture_output=True, text=True, timeout=120, cwd=ROOT, env=ros_environment(50))
+    result = run_demo("--duration", str(duration), "--out", str(out), "--scenario", str(BARGE), "--json")
     assert result.returncode == 0, result.stdout + result.stderr
     summary = json.loads(result.stdout)
     assert summary["states"] == int(round(duration / 0.02)) + 1
@@ -56,8 +65,55 @@ def test_demo_records_summarizes_and_plots(tmp_path):
     assert "recorder: wrote" in (out / "recorder.log").read_text()  # finalized on SIGINT, with its statistics
 
 
+def test_demo_watches_a_run_that_is_over_at_once(tmp_path):
+    """A run that ends within milliseconds of its first step, stdin /dev/null: the demo sees it through.
+
+    The demo's monitor must be matched before the simulator's first step: a monitor the simulator did not wait for
+    could be found by discovery only after the run (participants announce themselves every 3 s), and then it waited
+    in vain for the run's end.
+    """
+    duration = 0.1
+    out = tmp_path / "short"
+    result = run_demo("--duration", str(duration), "--out", str(out), "--scenario", str(BARGE), "--json")
+    assert result.returncode == 0, result.stdout + result.stderr
+    summary = json.loads(result.stdout)
+    assert summary["states"] == int(round(duration / 0.02)) + 1
+    assert "stopped at t = 0.100 s" in (out / "simulator.log").read_text()
+
+
+def test_the_simulator_waits_for_a_late_monitor(tmp_path, monkeypatch):
+    """However late the demo's monitor subscribes, the simulator does not step before it is there.
+
+    The monitor here subscribes only once the simulator says it is waiting for the clock's subscriber (it would
+    have started by then otherwise). A simulator that did not wait for it finishes the run unseen, which this test
+    reports at once.
+    """
+    out = tmp_path / "late"
+    simulator_log = out / "simulator.log"
+
+    def ready_or_finished() -> str | None:
+        text = simulator_log.read_text() if simulator_log.exists() else ""
+        if "reached duration_s" in text:
+            return "finished"
+        waiting = [line for line in text.splitlines() if "waiting for" in line and f"/{demo.CLOCK_TOPIC}" in line]
+        return "waiting" if waiting else None
+
+    class LateMonitor(demo._ClockMonitor):
+        def subscribe(self) -> None:
+            pass  # not yet
+
+        def wait_for_sim_time(self, duration, nodes, timeout) -> None:
+            state = wait_for(ready_or_finished, 120.0, "the simulator to wait for the monitor, or to finish")
+            assert state == "waiting", f"the simulator ran without the demo's monitor:\n{simulator_log.read_text()}"
+            super().subscribe()
+            super().wait_for_sim_time(duration, nodes, timeout)
+
+    monkeypatch.setattr(demo, "_ClockMonitor", LateMonitor)
+    summary = demo.run_demo(BARGE, 0.1, out, domain_id=reserve_domain_id())
+    assert summary.states == 6
+    assert "stopped at t = 0.100 s" in simulator_log.read_text()
+
+
 def test_demo_rejects_a_bad_duration(tmp_path):
-    result = subprocess.run([sys.executable, "-m", "ship_sim_ros.cli", "demo", "--duration", "-1", "--out",
-                             str(tmp_path)], capture_output=True, text=True, timeout=60, cwd=ROOT,
-                            env=ros_environment(50))
+    result = run_demo("--duration", "-1", "--out", str(tmp_path), timeout=60)
     assert result.returncode == 2 and result.stderr.strip().startswith("ship-sim demo: error: --duration")

@@ -35,6 +35,8 @@ NODE_MODULES = {"recorder": "ship_sim_ros.nodes.recorder", "autopilot": "ship_si
                 "simulator": "ship_sim_ros.nodes.simulator"}
 DEMO_DOMAIN_IDS = range(90, 102)
 """Private domain ids for the demo (the tests use 20-89; ROS recommends 0-101)."""
+CLOCK_TOPIC = "clock"
+"""Where the demo's simulator publishes its clock: /clock remapped into the demo's namespace (see _ClockMonitor)."""
 STARTUP_TIMEOUT_S = 60.0
 STOP_TIMEOUT_S = 15.0
 
@@ -196,40 +198,62 @@ class _Nodes:
         return "\n".join(path.read_text(errors="replace").splitlines()[-lines:]) if path.exists() else ""
 
 
-def _wait_for_sim_time(env: dict[str, str], namespace: str, domain_id: int, duration: float, nodes: _Nodes,
-                       timeout: float) -> None:
-    """Watch the simulator's pose in the demo's domain until its stamp reaches ``duration``."""
-    import rclpy
-    from geometry_msgs.msg import PoseStamped
-    from rclpy.context import Context
-    from rclpy.executors import SingleThreadedExecutor
+class _ClockMonitor:
+    """The demo's watch on the run: an rclpy node in this process, on the simulator's clock in the demo's namespace.
 
-    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = env["ROS_AUTOMATIC_DISCOVERY_RANGE"]
-    context = Context()
-    rclpy.init(context=context, domain_id=domain_id, args=[])
-    try:
-        node = rclpy.create_node("demo_monitor", namespace=namespace, context=context)
-        executor = SingleThreadedExecutor(context=context)
-        executor.add_node(node)
-        latest = [-1.0]
+    It is created before the nodes start, and the simulator holds its first step until every topic it publishes in
+    the namespace, the clock included, has a matched subscriber (``wait_for_subscribers: ['*']``). The recorder
+    is told not to record the clock, so this monitor is the clock's only subscriber: the simulator cannot start
+    before the monitor is matched, and the monitor sees every step, however late discovery finds it. (Discovery
+    between processes that start together can take more than 3 s, the participants' announcement period; a run
+    in lockstep is over in about a second, so a monitor the simulator did not wait for could miss all of it.)
+    """
 
-        def on_pose(msg: Any) -> None:
-            latest[0] = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+    def __init__(self, domain_id: int, namespace: str, discovery_range: str) -> None:
+        import rclpy
+        from rclpy.context import Context
+        from rclpy.executors import SingleThreadedExecutor
 
-        node.create_subscription(PoseStamped, "pose", on_pose, 10)
+        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = discovery_range
+        self.context = Context()
+        rclpy.init(context=self.context, domain_id=domain_id, args=[])
+        try:
+            self.node = rclpy.create_node("demo_monitor", namespace=namespace, context=self.context)
+            self.executor = SingleThreadedExecutor(context=self.context)
+            self.executor.add_node(self.node)
+            self.sim_time = -1.0
+            self.subscribe()
+        except BaseException:
+            self.context.try_shutdown()
+            raise
+
+    def subscribe(self) -> None:
+        """Subscribe to the clock (reliable, as the simulator publishes it)."""
+        from rclpy.qos import QoSProfile, ReliabilityPolicy
+        from rosgraph_msgs.msg import Clock
+
+        self.node.create_subscription(Clock, CLOCK_TOPIC, self._on_clock,
+                                      QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+
+    def _on_clock(self, msg: Any) -> None:
+        self.sim_time = max(self.sim_time, msg.clock.sec + msg.clock.nanosec * 1e-9)
+
+    def wait_for_sim_time(self, duration: float, nodes: _Nodes, timeout: float) -> None:
+        """Spin until the clock reaches ``duration``; DemoError if a node exits or ``timeout`` s pass first."""
         end = time.monotonic() + timeout
-        while latest[0] < duration - 1e-6:
+        while self.sim_time < duration - 1e-6:
             failure = nodes.failed()
             if failure:
                 raise DemoError(failure)
             if time.monotonic() > end:
-                raise DemoError(f"the simulation reached only t = {max(latest[0], 0.0):.2f} s of {duration:g} s in "
-                                f"{timeout:g} s of wall time")
-            executor.spin_once(timeout_sec=0.1)
-        node.destroy_node()
-        executor.shutdown()
-    finally:
-        context.try_shutdown()
+                raise DemoError(f"the simulation reached only t = {max(self.sim_time, 0.0):.2f} s of {duration:g} s "
+                                f"in {timeout:g} s of wall time")
+            self.executor.spin_once(timeout_sec=0.1)
+
+    def close(self) -> None:
+        self.executor.shutdown()
+        self.node.destroy_node()
+        self.context.try_shutdown()
 
 
 def _ship_file_of(scenario_path: Path) -> Path | None:
@@ -269,10 +293,13 @@ def run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id: 
     common = ["-r", f"__ns:={namespace}"]
     nodes = _Nodes(out, env)
     started = time.monotonic()
+    monitor = _ClockMonitor(domain_id, namespace, env["ROS_AUTOMATIC_DISCOVERY_RANGE"])
     try:
         # The recorder stamps log time with its reception (wall) time: with use_sim_time its topic discovery would
-        # wait for a /clock that the simulator only publishes once the recorder has subscribed.
-        recorder_args = [*common, "--params-file", str(config / "recorder.yaml"), "-p", f"output:={bag}"]
+        # wait for a clock that the simulator only publishes once the recorder has subscribed. It leaves the clock
+        # to the monitor, whose subscription is the one the simulator's start waits for.
+        recorder_args = [*common, "--params-file", str(config / "recorder.yaml"), "-p", f"output:={bag}",
+                         "-p", f"exclude_topics:=[{CLOCK_TOPIC}]"]
         ship_file = _ship_file_of(scenario_path)
         if ship_file is not None:
             recorder_args += ["-p", f"hull.ship_file:={ship_file}"]
@@ -286,15 +313,18 @@ def run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id: 
         if control.heading_setpoint is not None:
             autopilot_args += ["-p", f"heading_setpoint_deg:={math.degrees(control.heading_setpoint)!r}"]
         nodes.start("autopilot", autopilot_args)
-        nodes.start("simulator", [*common, "--params-file", str(config / "simulator.yaml"),
+        nodes.start("simulator", [*common, "-r", f"/clock:={namespace}/{CLOCK_TOPIC}",
+                                  "--params-file", str(config / "simulator.yaml"),
                                   "-p", f"scenario:={scenario_path}", "-p", f"dt:={dt!r}", "-p", "mode:=fast",
                                   "-p", "lockstep:=true", "-p", "publish_clock:=true",
                                   "-p", f"duration_s:={duration!r}",
                                   "-p", "wait_for_subscribers:=['*']"])
-        _wait_for_sim_time(env, namespace, domain_id, duration, nodes, STARTUP_TIMEOUT_S + 5.0 * duration)
+        monitor.wait_for_sim_time(duration, nodes, STARTUP_TIMEOUT_S + 5.0 * duration)
     except BaseException:
         nodes.stop_all()
         raise
+    finally:
+        monitor.close()
     statuses = nodes.stop_all()
     wall = time.monotonic() - started
     bad = {name: status for name, status in statuses.items() if status != 0}
