@@ -1,6 +1,7 @@
 """The simulator node as a separate process over real DDS: its topics, commands, timeouts and bad parameters.
 
-Domain ids 20-29. The box barge in the unified 5dof model (test/data/nodes_barge_5dof.yaml) keeps the runs short.
+Each test its own domain id (``reserve_domain_id``). The box barge in the unified 5dof model
+(test/data/nodes_barge_5dof.yaml) keeps the runs short.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import numpy as np
 import pytest
 import yaml
 from ros_harness import DATA, ROOT, NodeProcess, Probe, ros_arguments, ros_environment, stamp_ns
+from ros_test_support import reserve_domain_id
 
 from ship_sim_ros.nodes.simulator import PARAMETERS, Lockstep, quaternion_from_euler, wrap_heading
 from ship_sim_ros.physics.constants import GRAVITY
@@ -78,7 +80,8 @@ def test_state_topics_in_a_namespace(probe_factory, tmp_path):
     from std_msgs.msg import Float64
 
     ns = "/ship_a"
-    probe = probe_factory(20)
+    domain = reserve_domain_id()
+    probe = probe_factory(domain)
     float_topics = ["heading", "wave/elevation", "wave/relative_direction", "wave/encounter_period", "rudder/angle",
                     "sim/real_time_factor", "sim/step_cost_s"]
     run = build_simulation(load_scenario(BARGE))
@@ -89,9 +92,10 @@ def test_state_topics_in_a_namespace(probe_factory, tmp_path):
     odoms = probe.subscribe(f"{ns}/odom", Odometry)
     clocks = probe.subscribe("/clock", Clock)
     wrenches = {n: probe.subscribe(f"{ns}/wrench/{n}", WrenchStamped) for n in force_names}
-    probe.start(NodeProcess(SIMULATOR, tmp_path, 20, ns, {"scenario": str(BARGE), "mode": "fast", "duration_s": 3.0,
-                                                        "publish_rate_hz": 25.0, "publish_clock": True,
-                                                        "wait_for_subscribers": ["pose", "wrench/rudder"]}))
+    probe.start(NodeProcess(SIMULATOR, tmp_path, domain, ns, {"scenario": str(BARGE), "mode": "fast",
+                                                            "duration_s": 3.0, "publish_rate_hz": 25.0,
+                                                            "publish_clock": True,
+                                                            "wait_for_subscribers": ["pose", "wrench/rudder"]}))
     last_step_ns = 3_000_000_000 - 20_000_000
     probe.wait_for(lambda: poses and stamp_ns(poses[-1].header.stamp) == 3_000_000_000 and len(got["sim/step_cost_s"])
                    and all(w and stamp_ns(w[-1].header.stamp) == last_step_ns for w in wrenches.values())
@@ -155,18 +159,23 @@ def test_nan_command_is_rejected_and_the_simulation_goes_on(probe_factory, tmp_p
     from geometry_msgs.msg import PoseStamped
     from std_msgs.msg import Float64
 
-    probe = probe_factory(21)
+    domain = reserve_domain_id()
+    probe = probe_factory(domain)
     angles = probe.subscribe("rudder/angle", Float64)
     poses = probe.subscribe("pose", PoseStamped)
     wanted = _command_loop(probe, "rudder/command")
-    sim = probe.start(NodeProcess(SIMULATOR, tmp_path, 21, None, {"scenario": str(BARGE), "mode": "rtf",
-                                                                  "real_time_factor": 4.0, "command_timeout_s": 0.0,
-                                                                  "wait_for_subscribers": ["pose"]}))
+    sim = probe.start(NodeProcess(SIMULATOR, tmp_path, domain, None, {"scenario": str(BARGE), "mode": "rtf",
+                                                                      "real_time_factor": 4.0,
+                                                                      "command_timeout_s": 0.0,
+                                                                      "wait_for_subscribers": ["pose"]}))
     wanted[0] = 0.05
     probe.wait_for(lambda: angles and angles[-1].data > 0.04, 30.0, "the rudder to follow a 0.05 rad command")
     for bad in (math.nan, math.inf, -math.inf):
+        # Each value is published until the simulator's warning names that value: "(inf)" is not in "(-inf)". The
+        # warning is throttled (2 s), so a value's own warning may come a while after its first rejection.
         wanted[0] = bad
-        probe.wait_for(lambda: "rejected a non-finite rudder/command" in sim.output(), 10.0, "the warning")
+        text = f"rejected a non-finite rudder/command ({bad})"
+        probe.wait_for(lambda: text in sim.output(), 10.0, f"the warning about {bad}")  # noqa: B023
     count = len(poses)
     probe.wait_for(lambda: len(poses) > count + 25, 10.0, "poses after the NaN commands")
     assert sim.running()
@@ -177,16 +186,22 @@ def test_nan_command_is_rejected_and_the_simulation_goes_on(probe_factory, tmp_p
     assert all(math.isfinite(v) for p in values for v in (p.x, p.y, p.z))
     assert all(math.isfinite(a.data) for a in angles)
     assert probe.stop_all()["simulator"] == 0
-    assert sim.output().count("rejected a non-finite") <= 4  # throttled, not one line per message
+    output = sim.output()
+    warning = r"rejected a non-finite rudder/command \(\S+\); .* \((\d+) rejected so far\)"
+    warnings = [int(n) for n in re.findall(warning, output)]
+    rejected = int(re.search(r"commands accepted \d+, rejected (\d+)", output).group(1))
+    assert warnings == sorted(warnings) and warnings[-1] <= rejected
+    assert len(warnings) < rejected  # throttled, not one line per message
 
 
 def test_command_timeout_centres_the_rudder(probe_factory, tmp_path):
     from std_msgs.msg import Float64
 
-    probe = probe_factory(22)
+    domain = reserve_domain_id()
+    probe = probe_factory(domain)
     angles = probe.subscribe("rudder/angle", Float64)
     wanted = _command_loop(probe, "rudder/command")
-    sim = probe.start(NodeProcess(SIMULATOR, tmp_path, 22, None, {
+    sim = probe.start(NodeProcess(SIMULATOR, tmp_path, domain, None, {
         "scenario": str(BARGE), "mode": "rtf", "real_time_factor": 4.0, "command_timeout_s": 0.5,
         "command_timeout_policy": "centre"}))
     wanted[0] = 0.05
@@ -216,14 +231,15 @@ def test_a_diverging_simulation_stops_with_one_line_and_publishes_no_nan(probe_f
     from geometry_msgs.msg import PoseStamped, WrenchStamped
     from std_msgs.msg import Float64
 
-    probe = probe_factory(24)
+    domain = reserve_domain_id()
+    probe = probe_factory(domain)
     poses = probe.subscribe("pose", PoseStamped)
     headings = probe.subscribe("heading", Float64)
     wrenches = probe.subscribe("wrench/hull", WrenchStamped)
     script = tmp_path / "diverging_simulator.py"
     script.write_text(DIVERGING_SIMULATOR)
-    sim = NodeProcess(str(script), tmp_path, 24, None, {"scenario": str(BARGE), "mode": "fast",
-                                                      "wait_for_subscribers": ["pose"]}, name="simulator")
+    sim = NodeProcess(str(script), tmp_path, domain, None, {"scenario": str(BARGE), "mode": "fast",
+                                                          "wait_for_subscribers": ["pose"]}, name="simulator")
     probe.wait_for(lambda: sim.process.poll() is not None, 60.0, "the simulator to stop")
     assert sim.process.returncode == 1
     errors = [line for line in sim.output().splitlines() if line.startswith("simulator: error:")]
@@ -249,14 +265,15 @@ BAD_SIMULATOR_PARAMETERS = [
 
 def test_bad_parameters_exit_with_one_line(tmp_path):
     """Each bad value: status 2, one line on stderr naming the parameter, no traceback (runs in parallel)."""
-    runs = []
-    for params, key in BAD_SIMULATOR_PARAMETERS:
-        args = ros_arguments(None, {"scenario": str(BARGE), **params})
-        runs.append((key, subprocess.Popen([sys.executable, "-m", SIMULATOR, *args], cwd=ROOT, text=True,
-                                           env=ros_environment(23), stdout=subprocess.PIPE, stderr=subprocess.PIPE)))
-    missing_file = ["--ros-args", "--params-file", str(tmp_path / "missing.yaml")]
-    runs.append(("params", subprocess.Popen([sys.executable, "-m", SIMULATOR, *missing_file], cwd=ROOT, text=True,
-                                            env=ros_environment(23), stdout=subprocess.PIPE, stderr=subprocess.PIPE)))
+    env = ros_environment(reserve_domain_id())
+
+    def start(args: list[str]) -> subprocess.Popen:
+        return subprocess.Popen([sys.executable, "-m", SIMULATOR, *args], cwd=ROOT, text=True, env=env,
+                                stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+
+    runs = [(key, start(ros_arguments(None, {"scenario": str(BARGE), **params})))
+            for params, key in BAD_SIMULATOR_PARAMETERS]
+    runs.append(("params", start(["--ros-args", "--params-file", str(tmp_path / "missing.yaml")])))
     for key, process in runs:
         out, err = process.communicate(timeout=60)
         # rcl logs its own "[ERROR] [rcl]: Failed to parse global arguments" before a bad params file.
