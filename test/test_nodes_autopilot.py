@@ -1,6 +1,7 @@
 """The autopilot node as a separate process over real DDS: the library law, its sign, sim time, bad parameters.
 
-Domain ids 30-39. The test process plays the simulator: it publishes heading and twist and reads rudder/command.
+Each test its own domain id (``reserve_domain_id``). The test process plays the simulator: it publishes heading
+and twist and reads rudder/command.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import sys
 import pytest
 import yaml
 from ros_harness import ROOT, NodeProcess, Probe, ros_arguments, ros_environment
+from ros_test_support import reserve_domain_id
 
 from ship_sim_ros.nodes.autopilot import PARAMETERS
 from ship_sim_ros.physics.autopilot import HeadingAutopilot
@@ -24,8 +26,8 @@ RCL_ERROR = re.compile(r"^\[ERROR\] \[[\d.]+\] \[rcl\]: ")
 
 
 @pytest.fixture
-def probe(request):
-    made = Probe(request.param)
+def probe():
+    made = Probe(reserve_domain_id())
     yield made
     made.close()
 
@@ -45,7 +47,6 @@ def test_default_parameter_file_matches_the_code():
     assert values == {p.name: p.default for p in PARAMETERS}
 
 
-@pytest.mark.parametrize("probe", [30], indirect=True)
 def test_answers_each_state_with_the_library_law(probe, tmp_path):
     """respond_to_state: one command per (heading, twist) pair, equal to HeadingAutopilot, with the thesis sign."""
     from geometry_msgs.msg import TwistStamped
@@ -55,7 +56,7 @@ def test_answers_each_state_with_the_library_law(probe, tmp_path):
     heading_pub = probe.publisher("heading", Float64)
     twist_pub = probe.publisher("twist", TwistStamped)
     setpoint_pub = probe.publisher("heading/setpoint", Float64)
-    probe.start(NodeProcess(AUTOPILOT, tmp_path, 30, None, {"respond_to_state": True, "rate_hz": 50.0,
+    probe.start(NodeProcess(AUTOPILOT, tmp_path, probe.domain_id, None, {"respond_to_state": True, "rate_hz": 50.0,
                                                           "heading_setpoint_deg": 10, "ci_per_s": 0.1}))
     probe.wait_for(lambda: heading_pub.get_subscription_count() and twist_pub.get_subscription_count()
                    and setpoint_pub.get_subscription_count() and probe.node.count_publishers("/rudder/command"),
@@ -86,9 +87,14 @@ def test_answers_each_state_with_the_library_law(probe, tmp_path):
     assert "ignoring a non-finite heading" in probe.processes[0].output()
 
 
-@pytest.mark.parametrize("probe", [31], indirect=True)
 def test_timer_follows_sim_time(probe, tmp_path):
-    """use_sim_time: commands every 1/rate_hz of /clock time, however fast the clock runs."""
+    """use_sim_time: one command each time /clock reaches a multiple of 1/rate_hz, none in between.
+
+    The clock runs about a hundred times faster than the wall clock: a 10 s period, 1 s ticks, 300 s of sim time in
+    a few seconds. After each tick that completes a period the test waits for that period's command before the next
+    tick, so the count does not depend on how fast the ticks are taken; a timer on the wall clock would not send
+    its first command for 10 s.
+    """
     from geometry_msgs.msg import TwistStamped
     from rosgraph_msgs.msg import Clock
     from std_msgs.msg import Float64
@@ -97,7 +103,8 @@ def test_timer_follows_sim_time(probe, tmp_path):
     clock_pub = probe.publisher("/clock", Clock)
     heading_pub = probe.publisher("heading", Float64)
     twist_pub = probe.publisher("twist", TwistStamped)
-    probe.start(NodeProcess(AUTOPILOT, tmp_path, 31, None, {"use_sim_time": True, "rate_hz": 10.0}))
+    autopilot = probe.start(NodeProcess(AUTOPILOT, tmp_path, probe.domain_id, None,
+                                        {"use_sim_time": True, "rate_hz": 0.1}))
     probe.wait_for(lambda: clock_pub.get_subscription_count() and heading_pub.get_subscription_count()
                    and twist_pub.get_subscription_count() and probe.node.count_publishers("/rudder/command"),
                    30.0, "the autopilot's topics")
@@ -110,13 +117,19 @@ def test_timer_follows_sim_time(probe, tmp_path):
     publish_clock(0)
     heading_pub.publish(Float64(data=0.05))
     twist_pub.publish(twist_message(0, 0.0))
-    probe.wait_for(lambda: "holding the initial heading" in probe.processes[0].output(), 10.0, "the first heading")
-    # 3 s of sim time in 10 ms ticks, as fast as the probe can send them (many times faster than real time).
-    for tick in range(1, 301):
-        publish_clock(tick * 10_000_000)
-        probe.executor.spin_once(timeout_sec=0.0)
-    probe.wait_for(lambda: len(commands) >= 28, 20.0, "about 30 commands in 3 s of sim time")
-    assert len(commands) <= 31
+    twist_pub.publish(twist_message(0, math.nan))  # ignored with a warning, taken after the good twist before it
+    probe.wait_for(lambda: "holding the initial heading" in autopilot.output()
+                   and "ignoring a non-finite yaw rate" in autopilot.output(), 10.0, "the first heading and twist")
+    periods, ticks_per_period = 30, 10
+    for tick in range(1, periods * ticks_per_period + 1):
+        publish_clock(tick * 1_000_000_000)
+        if tick % ticks_per_period == 0:
+            due = tick // ticks_per_period
+            probe.wait_for(lambda: len(commands) >= due, 5.0, f"the command at {tick} s of sim time")  # noqa: B023
+            assert len(commands) == due, f"{len(commands)} commands by {tick} s of sim time"
+    assert probe.stop_all() == {"autopilot": 0}
+    assert f"stopped after {periods} commands" in autopilot.output()
+    assert len(commands) == periods
     assert all(c.data == 0.0 for c in commands)  # heading = set-point, no yaw rate: no rudder
 
 
@@ -130,8 +143,10 @@ BAD_AUTOPILOT_PARAMETERS = [
 
 
 def test_bad_parameters_exit_with_one_line():
+    env = ros_environment(reserve_domain_id())
     runs = [(key, subprocess.Popen([sys.executable, "-m", AUTOPILOT, *ros_arguments(None, params)], cwd=ROOT, text=True,
-                                   env=ros_environment(32), stdout=subprocess.PIPE, stderr=subprocess.PIPE))
+                                   env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                   stderr=subprocess.PIPE))
             for params, key in BAD_AUTOPILOT_PARAMETERS]
     for key, process in runs:
         out, err = process.communicate(timeout=60)
