@@ -1,9 +1,10 @@
 """Simulator and controllers in closed loop, each node its own process over real DDS.
 
-Domain ids 40-49.
+Each test its own domain id (``reserve_domain_id``).
 
-- The autopilot node holds the ro-ro's heading in the default scenario's quartering waves (free-running, fast, on
-  sim time), where the ship without a controller drifts out of the band.
+- The autopilot node holds the ro-ro's heading in the default scenario's quartering waves (free-running on sim
+  time, the simulator paced well within what the machine can do), where the ship without a controller drifts out
+  of the band.
 - Lockstep: two runs with the autopilot node give identical trajectories, equal to the offline run of the same
   scenario with the library autopilot (``build_simulation`` in control mode ``autopilot``, same dt).
 - The example rudder roll-damping controller takes over, with the same simulator parameters, and its lockstep
@@ -14,11 +15,14 @@ from __future__ import annotations
 
 import importlib.util
 import math
+import re
+import time
 from dataclasses import replace
 
 import numpy as np
 import pytest
 from ros_harness import DATA, ROOT, NodeProcess, Probe, stamp_ns
+from ros_test_support import reserve_domain_id
 
 from ship_sim_ros.nodes.simulator import wrap_heading
 from ship_sim_ros.scenario import build_simulation, load_scenario
@@ -34,6 +38,11 @@ HEADING_BAND_DEG = 10.0
 """Closed loop in the ro-ro's default sea: |ψ − ψ_ref| stays below this for 100 s (the offline autopilot peaks at
 6.9°, reached by 60 s; without a controller the heading drifts off by 13.4° in 100 s)."""
 CLOSED_LOOP_DURATION_S = 100.0
+PACE_MARGIN = 8.0
+"""The free-running loop runs at this fraction of the speed of the offline run on this machine (at most
+MAX_REAL_TIME_FACTOR, at least real time): the node run also publishes every state and carries the autopilot and
+the probe, and the autopilot must see the clock pass each of its periods to answer it."""
+MAX_REAL_TIME_FACTOR = 5.0
 
 
 def lockstep_parameters(scenario, duration: float) -> dict:
@@ -88,38 +97,49 @@ def offline_states(scenario_path, duration: float, control=None) -> np.ndarray:
 
 
 def test_autopilot_holds_the_heading_in_waves(tmp_path):
-    """Free-running (fast, /clock), the autopilot at 10 Hz of sim time: |heading error| < 10° for 100 s."""
+    """Free-running on sim time, the autopilot at 10 Hz of /clock time: |heading error| < 10° for 100 s.
+
+    In ``fast`` mode, how often the autopilot gets to answer would depend on how the two processes share the CPU;
+    so the simulator runs in ``rtf`` mode at a pace derived from this machine's speed (the timed offline run).
+    """
     from std_msgs.msg import Float64
 
-    probe = Probe(40)
+    # Without a controller the ship leaves the band: the band says something about the loop.
+    started = time.perf_counter()
+    free = offline_states(RORO, CLOSED_LOOP_DURATION_S, control=lambda state: 0.0)
+    offline_rtf = CLOSED_LOOP_DURATION_S / (time.perf_counter() - started)
+    assert np.degrees(np.abs(free[:, 6])).max() > HEADING_BAND_DEG
+    real_time_factor = min(MAX_REAL_TIME_FACTOR, max(1.0, offline_rtf / PACE_MARGIN))
+
+    domain = reserve_domain_id()
+    probe = Probe(domain)
     try:
         trajectory = Trajectory(probe)
         commands = probe.subscribe("rudder/command", Float64, depth=5000)
-        probe.start(NodeProcess(AUTOPILOT, tmp_path, 40, None, {"use_sim_time": True, "rate_hz": 10.0,
-                                                              "heading_setpoint_deg": 0.0}))
+        probe.start(NodeProcess(AUTOPILOT, tmp_path, domain, None, {"use_sim_time": True, "rate_hz": 10.0,
+                                                                  "heading_setpoint_deg": 0.0}))
         probe.wait_for(lambda: probe.node.count_publishers("/rudder/command"), 30.0, "the autopilot")
-        probe.start(NodeProcess(SIMULATOR, tmp_path, 40, None, {
-            "scenario": str(RORO), "mode": "fast", "publish_clock": True, "duration_s": CLOSED_LOOP_DURATION_S,
-            "wait_for_subscribers": ["pose", "/clock"]}))
+        simulator = probe.start(NodeProcess(SIMULATOR, tmp_path, domain, None, {
+            "scenario": str(RORO), "mode": "rtf", "real_time_factor": real_time_factor, "publish_clock": True,
+            "duration_s": CLOSED_LOOP_DURATION_S, "wait_for_subscribers": ["pose", "/clock"]}))
         end_ns = int(CLOSED_LOOP_DURATION_S * 1e9)
         probe.wait_for(lambda: trajectory.poses and stamp_ns(trajectory.poses[-1].header.stamp) == end_ns,
-                       180.0, "the closed loop's sim time")
+                       60.0 + 2.0 * CLOSED_LOOP_DURATION_S / real_time_factor, "the closed loop's sim time")
         probe.wait_for(lambda: len(trajectory.headings) == len(trajectory.poses), 10.0, "every heading")
         assert probe.stop_all() == {"autopilot": 0, "simulator": 0}
     finally:
         probe.close()
+    accepted = int(re.search(r"commands accepted (\d+)", simulator.output()).group(1))
     error_deg = np.degrees(np.abs([h.data for h in trajectory.headings]))
     rudder_deg = np.degrees(np.abs([r.data for r in trajectory.rudder]))
-    print(f"closed loop: max |heading error| {error_deg.max():.2f} deg, mean {error_deg.mean():.2f} deg, "
-          f"max |rudder| {rudder_deg.max():.2f} deg, {len(commands)} commands")
+    print(f"closed loop at {real_time_factor:.1f}x real time (offline {offline_rtf:.0f}x): max |heading error| "
+          f"{error_deg.max():.2f} deg, mean {error_deg.mean():.2f} deg, max |rudder| {rudder_deg.max():.2f} deg, "
+          f"{accepted} commands accepted, {len(commands)} received by the probe")
     assert len(trajectory.poses) == int(CLOSED_LOOP_DURATION_S * 50) + 1
     assert error_deg.max() < HEADING_BAND_DEG
-    # It steered, at about 10 Hz of sim time.
-    assert rudder_deg.max() > 1.0 and 0.75 * 10 * CLOSED_LOOP_DURATION_S <= len(commands) <= 1.03 * 10 * (
-        CLOSED_LOOP_DURATION_S + 1)
-    # Without a controller the ship leaves the band: the band says something about the loop.
-    free = offline_states(RORO, CLOSED_LOOP_DURATION_S, control=lambda state: 0.0)
-    assert np.degrees(np.abs(free[:, 6])).max() > HEADING_BAND_DEG
+    # It steered, on sim time: at most one command per 0.1 s of /clock time, and most periods answered.
+    periods = int(round(CLOSED_LOOP_DURATION_S * 10))
+    assert rudder_deg.max() > 1.0 and periods // 2 <= accepted <= periods + 1
 
 
 def run_lockstep(domain_id: int, scenario, duration: float, controller: tuple[str, dict], tmp_path) -> tuple:
@@ -152,7 +172,7 @@ def test_lockstep_runs_are_identical_and_equal_the_offline_run(tmp_path):
     count = int(round(duration / 0.02)) + 1
     runs = []
     try:
-        for domain in (41, 42):
+        for domain in (reserve_domain_id(), reserve_domain_id()):
             runs.append(run_lockstep(domain, BARGE, duration, AUTOPILOT_LOCKSTEP, tmp_path))
         # Both probes spin in turn while their runs proceed.
         first_probe, first = runs[0]
@@ -189,8 +209,8 @@ def test_replacement_controller_takes_over(tmp_path):
     duration = 12.0
     count = int(round(duration / 0.02)) + 1
     roll_rate_gain = 4.0
-    probe, trajectory = run_lockstep(43, RORO, duration, (str(EXAMPLE), {"roll_rate_gain_s": roll_rate_gain}),
-                                     tmp_path)
+    controller = (str(EXAMPLE), {"roll_rate_gain_s": roll_rate_gain})
+    probe, trajectory = run_lockstep(reserve_domain_id(), RORO, duration, controller, tmp_path)
     try:
         states = finish(probe, trajectory, count)
         controller_log = next(p for p in probe.processes if p.name != "simulator").output()
