@@ -1,5 +1,5 @@
-"""The recorder node as a separate process over real DDS (domains 60-69): discovery, the file it writes,
-SIGINT/SIGTERM finalization, recovery after SIGKILL, rotation, bad parameters."""
+"""The recorder node as a separate process over real DDS (each test its own domain id): discovery, the file it
+writes, SIGINT/SIGTERM finalization, recovery after SIGKILL, rotation, bad parameters."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ from ros_test_support import (
     assert_one_line_error,
     finish,
     probe_node,
+    reserve_domain_id,
     start_node,
     stop_started_processes,
     wait_for,
@@ -50,7 +51,7 @@ def test_discovers_its_namespace_and_writes_what_rosbag2_and_foxglove_read(tmp_p
     from nav_msgs.msg import Odometry
     from std_msgs.msg import Float64
 
-    domain, bag = 60, tmp_path / "run"
+    domain, bag = reserve_domain_id(), tmp_path / "run"
     with probe_node(domain) as node:
         recorder = start_node("recorder", ["-r", "__ns:=/ship1", "-p", f"output:={bag}",
                                            "-p", "discovery_period_s:=0.1",
@@ -115,8 +116,8 @@ def test_discovers_its_namespace_and_writes_what_rosbag2_and_foxglove_read(tmp_p
     assert marker_frames == ["base_link"]
 
 
-@pytest.mark.parametrize(("sig", "domain"), [(signal.SIGTERM, 61), (signal.SIGINT, 62)])
-def test_signal_finalizes_the_file_with_nothing_lost(tmp_path, sig, domain):
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT])
+def test_signal_finalizes_the_file_with_nothing_lost(tmp_path, sig):
     from std_msgs.msg import Float64
 
     params = tmp_path / "recorder.yaml"
@@ -132,6 +133,7 @@ def test_signal_finalizes_the_file_with_nothing_lost(tmp_path, sig, domain):
               enabled: false
         """))
     count = 3000
+    domain = reserve_domain_id()
     with probe_node(domain) as node:
         recorder = start_node("recorder", ["--params-file", str(params)], domain)
         publisher = node.create_publisher(Float64, "/probe/value", reliable(depth=count))
@@ -157,7 +159,7 @@ def test_signal_finalizes_the_file_with_nothing_lost(tmp_path, sig, domain):
 def test_sigkill_loses_nothing_flushed(tmp_path):
     from std_msgs.msg import Float64
 
-    domain, bag, count = 63, tmp_path / "killed", 400
+    domain, bag, count = reserve_domain_id(), tmp_path / "killed", 400
     with probe_node(domain) as node:
         recorder = start_node("recorder", ["-p", f"output:={bag}", "-p", "topics:=[/probe/value]",
                                            "-p", "flush_period_s:=0.2"], domain)
@@ -189,7 +191,8 @@ def test_bad_parameters_exit_with_one_line(tmp_path):
         "max_file_size_bytes": ["-p", "max_file_size_bytes:=100"],
     }
     output = {name: [] if name == "output" else ["-p", f"output:={tmp_path / name}"] for name in cases}
-    processes = {name: start_node("recorder", args + output[name], 64) for name, args in cases.items()}
+    domain = reserve_domain_id()
+    processes = {name: start_node("recorder", args + output[name], domain) for name, args in cases.items()}
     for name, process in processes.items():
         status, _, err = finish(process)
         line = assert_one_line_error(status, err, "recorder")
@@ -200,7 +203,7 @@ def test_use_sim_time_stamps_messages_with_the_ros_clock(tmp_path):
     from rosgraph_msgs.msg import Clock
     from std_msgs.msg import Float64
 
-    domain, bag = 65, tmp_path / "sim"
+    domain, bag = reserve_domain_id(), tmp_path / "sim"
     ticks = []
     with probe_node(domain) as node:
         recorder = start_node("recorder", ["-p", f"output:={bag}", "-p", "topics:=[/probe/value]",
