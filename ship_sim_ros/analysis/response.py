@@ -52,6 +52,9 @@ class RegularWaveResponse:
     heave: MotionStatistics
     roll: MotionStatistics
     pitch: MotionStatistics
+    block_changes: tuple[dict[str, float], ...] = ()
+    """Signed relative change of each motion's amplitude from block to block, for the last (up to) three blocks,
+    oldest first; motions below the negligible floor are left out."""
 
     def nondimensional(self) -> dict[str, float]:
         """Thesis eq. 15: heave/ζa, roll/(kζa), pitch/(kζa) with k = ω²/g and angles in radians."""
@@ -95,12 +98,17 @@ def regular_wave_response(ship: Ship, omega: float, relative_heading: float, amp
                           extra_models: list[ForceModel] = (), initial_roll: float = 0.0,
                           autopilot_gains: tuple[float, float] = (0.88, 0.85),
                           block_periods: int = 5, min_periods: int = 20, max_duration: float = 3600.0,
-                          tolerance: float = 0.01) -> RegularWaveResponse:
+                          tolerance: float = 0.01, negligible: float = 0.01) -> RegularWaveResponse:
     """Run a regular-wave simulation to a periodic state and return its motion statistics.
 
     ``model`` is one of ``physics.model.MODELS``; in 5dof and 6dof the autopilot holds the initial heading, with
     ``autopilot_gains`` (c1, c2 [s]), by default the thesis's 0.88 and 0.85 s (Koskinen 2012, §5).
     ``blocked_dofs`` overrides the model's held DOFs.
+
+    The run is periodic when the amplitudes of two successive blocks of ``block_periods`` encounter periods agree
+    within ``tolerance``, for every motion above ``negligible`` of its wave scale (ζa for heave, the wave slope
+    kζa for roll and pitch): a free roll decaying from its initial disturbance at a hundredth of the wave slope
+    does not hold the run up.
     """
     k = float(wavenumber(omega, math.inf, ship.gravity))
     omega_e = float(encounter_frequency(omega, k, speed, relative_heading))
@@ -112,24 +120,27 @@ def regular_wave_response(ship: Ship, omega: float, relative_heading: float, amp
                                              autopilot_gains=autopilot_gains)
     period = 2.0 * math.pi / abs(omega_e)
     steps_per_block = max(1, int(round(block_periods * period / dt)))
+    slope_deg = math.degrees(k * amplitude)
+    floor = {"heave": negligible * amplitude, "roll": negligible * slope_deg, "pitch": negligible * slope_deg}
     previous: dict[str, MotionStatistics] | None = None
+    changes: list[dict[str, float]] = []
     converged = False
     while True:
         block = np.empty((steps_per_block, 12))
         for i in range(steps_per_block):
             block[i] = simulation.step()
         stats = motion_statistics(block, eq.z)
-        if simulation.t >= min_periods * period and previous is not None:
-            change = max(abs(stats[m].amp - previous[m].amp) / max(previous[m].amp, 1e-9 * amplitude, 1e-12)
-                         for m in MOTIONS if previous[m].amp > 1e-6 * max(amplitude, 1e-9))
-            if change < tolerance:
+        if previous is not None:
+            changes.append({m: (stats[m].amp - previous[m].amp) / previous[m].amp for m in MOTIONS
+                            if max(previous[m].amp, stats[m].amp) > floor[m] and previous[m].amp > 0})
+            if simulation.t >= min_periods * period and max(map(abs, changes[-1].values()), default=0.0) < tolerance:
                 converged = True
                 break
         if simulation.t >= max_duration:
             break
         previous = stats
     return RegularWaveResponse(omega, omega_e, relative_heading, amplitude, speed, simulation.t, converged,
-                               stats["heave"], stats["roll"], stats["pitch"])
+                               stats["heave"], stats["roll"], stats["pitch"], tuple(changes[-3:]))
 
 
 @dataclass(frozen=True)

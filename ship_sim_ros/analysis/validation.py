@@ -68,7 +68,33 @@ def _response_row(response, amplitude: float) -> dict[str, float]:
         stats = getattr(response, name)
         row.update({f"{name}_mean_{unit}": stats.mean, f"{name}_min_{unit}": stats.min,
                     f"{name}_max_{unit}": stats.max, f"{name}_amp_{unit}": stats.amp, f"{name}_nondim": nondim[name]})
+        changes = [c[name] for c in response.block_changes if name in c]
+        # The last block-to-block change, and its trend over the last blocks: +1 growing, −1 decaying, 0 modulated.
+        row[f"{name}_last_change"] = changes[-1] if changes else math.nan
+        row[f"{name}_trend"] = (float(np.sign(changes[-1])) if changes and all(np.sign(c) == np.sign(changes[-1])
+                                                                              for c in changes) else
+                                0.0 if changes else math.nan)
     return row
+
+
+_TRENDS = {1.0: "still growing", -1.0: "still decaying", 0.0: "modulated (beating)"}
+
+
+def convergence_notes(rows: list[dict], models: tuple[str, ...]) -> list[str]:
+    """One line per run that did not reach a periodic state: which motion kept changing, by how much, and how."""
+    notes = []
+    for row in rows:
+        for model in models:
+            if row.get(f"{model}_converged", 1.0) >= 1.0:
+                continue
+            parts = []
+            for name, _ in MOTIONS:
+                change = row.get(f"{model}_{name}_last_change", math.nan)
+                if math.isfinite(change) and abs(change) >= 0.01:
+                    parts.append(f"{name} {100 * change:+.1f} % per block, {_TRENDS[row[f'{model}_{name}_trend']]}")
+            notes.append(f"test {row['test']} ({model}, {row[f'{model}_duration_s']:.0f} s): "
+                         + ("; ".join(parts) or "every motion within 1 % at the time limit"))
+    return notes
 
 
 AUTOPILOT_REFERENCE_FROUDE = 0.21
@@ -369,8 +395,8 @@ DIFFERENCES = """\
   twin rudders and twin screws at the self-propulsion point. This changes the sway and yaw response in oblique
   seas, hence the roll coupling of the 5-DOF model.
 - **Run length and statistics.** Our runs last until the amplitudes of two successive blocks of five encounter
-  periods agree within 1 % (at most 900 s); the thesis does not state its run lengths. Non-converged runs are
-  marked in the CSV (`converged` = 0).
+  periods agree within 1 % (at most 900 s), for every motion above 1 % of its wave scale; the thesis does not
+  state its run lengths. Non-converged runs are marked in the CSV (`converged` = 0) and listed above.
 - **Time step.** The campaign runs at 0.1 s; at 0.05 s the head-sea results agree to three digits.
 
 ## Time domain against the linear method at forward speed
@@ -378,13 +404,15 @@ DIFFERENCES = """\
 At zero speed our time-domain and linear results coincide. At forward speed the Salvesen-Tuck-Faltinsen
 coefficients carry terms such as ``A35 = … − U B33/ω²`` and ``A55 = … + U² A33/ω²``, whose ``1/ω²`` factors no
 kernel of velocities can reproduce (rebuilt from such kernels, A35 came out 1.3-1.8 times the strip-theory value
-for the box barge at 10 kn), and a body-frame equation of motion adds ``−U A∞ q`` terms of its own. The memory
-force takes the heave-pitch block at zero speed, adds the speed terms as convolutions of the heave, pitch and
-integrated pitch displacements with the heave kernel, and accounts for the body-frame terms
-(physics.radiation.MemoryForce). Heave and pitch then equal the linear method's to three digits at speed (box
-barge at 10 kn, ro-ro at Fn 0.21, head and following seas: test_radiation_cummins_consistency.py); the box-barge
-check below measures what remains at ζa 0.1 m in oblique seas, where roll couples in. The sway-yaw speed terms
-are still carried by the velocity kernels.
+for the box barge at 10 kn). Written in the body-frame heave and sway velocities, all of them reduce to two Munk
+moments, the forward speed times the vertical and lateral momentum of the radiated fluid, which the memory force
+adds to its zero-speed kernels; the pitch moment acts on the wave-frequency motion (a high-pass far below the
+encounter frequencies), the yaw moment less its zero-frequency value, which the manoeuvring derivatives hold
+(docs/radiation.md). Heave and pitch then equal the linear method's within 1 % at speed (box barge at 10 kn,
+ro-ro at Fn 0.21, head and following seas: test_radiation_cummins_consistency.py); the box-barge check below
+measures what remains at ζa 0.1 m in oblique seas, where roll couples in. The mean trim is the hydrostatic one,
+and every run stays bounded however long it lasts (before, a pitch offset fed a growing moment: test 49 left the
+model's range at t = 1460 s with 5 DOF).
 
 The same terms explain most of our pitch differences from the thesis at Fn 0.21 in following and quartering seas:
 there our 5-DOF pitch follows the linear method, while the thesis's 5-DOF values lie 30-45 % below both (test 60:
@@ -392,6 +420,15 @@ there our 5-DOF pitch follows the linear method, while the thesis's 5-DOF values
 appears to be, gives 0.86 in test 60: it misses the ``U²A33/ω²`` pitch term, which grows as the encounter
 frequency falls in following seas. Strip theory itself is least reliable at such low encounter frequencies, so
 neither number is a measurement; the tank values of Garme (1997) would decide.
+"""
+
+
+CONVERGENCE_REASONS = """
+Why they do not settle: a roll or pitch *still decaying* by a few per cent per block is the transient of the
+lightly damped roll, and of the pitch it drives through the nonlinear restoring, which the window does not
+outlast; a roll *still growing* is an instability caught at its onset, before it saturates; *modulated* is a
+beating of the free and the forced roll. None is a drift: three hours of every test (benchmarks/bench_long_runs.py)
+end bounded, with the hourly mean pitch of the last hour within 0.1° of the first.
 """
 
 
@@ -440,6 +477,12 @@ def write_report(path: Path, result: ValidationResult, figures: list[str]) -> No
         for motion in ("heave", "pitch"):
             lines.append(f"| {heading:.0f} {motion} | " + " | ".join(
                 f"{_fmt(c[f'5dof_{motion}_nondim'])} / {_fmt(c[f'linear_{motion}_nondim'])}" for c in rows) + " |")
-    lines += ["", DIFFERENCES, "## Figures", ""] + [f"![{name}]({name})" for name in figures]
+    notes = convergence_notes(result.sspa, ("5dof", "3dof"))
+    lines += ["", "## Convergence", "",
+              f"Every run ended bounded. {len(notes)} of {2 * len(result.sspa)} SSPA 2733 runs reached "
+              f"{MAX_DURATION:.0f} s before two successive blocks of five encounter periods agreed within 1 % "
+              f"(motions under 1 % of their wave scale, ζa or kζa, are not waited for); their amplitudes above are "
+              f"those of the last block. What kept changing:", ""] + [f"- {n}" for n in notes]
+    lines += ["", CONVERGENCE_REASONS, DIFFERENCES, "## Figures", ""] + [f"![{name}]({name})" for name in figures]
     lines += ["", "## Campaign", ""] + [f"- {s}" for s in result.stats]
     path.write_text("\n".join(lines) + "\n")

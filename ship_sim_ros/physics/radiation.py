@@ -399,10 +399,10 @@ class MemoryForce:
     Alternatives considered: a high-pass on the yaw moment too passes the Munk moment at manoeuvring frequencies
     unless its corner lies below them, where it no longer separates them from low encounter frequencies (with a
     at 5 % of the lowest strip frequency, the KVLCC2 model's 10°/10° overshoot went from 5° to 41°); a leaky
-    (first-order) integral ``D = s/(p + a)`` leaves a constant pitch offset with a
-    moment ``U² (A33∞ + ∫K33/a) θ``, set by the truncation residue ``∫K33`` of the kernel and by a, so it is not
-    a physical stiffness; the speed-dependent STF kernel, ``(2/π) ∫ (B(ω, U) − B∞) cos ωt dω``, does not exist,
-    since ``U² B33/ω²`` is not integrable at ω = 0 (and A(ω, U), B(ω, U) are no Kramers-Kronig pair).
+    (first-order) integral ``D = s/(p + a)`` leaves a constant pitch offset with a moment
+    ``U² (A33∞ + ∫K33/a) θ``, set by the truncation residue ``∫K33`` and by a, so it is no physical stiffness; the
+    speed-dependent STF kernel, ``(2/π) ∫ (B(ω, U) − B∞) cos ωt dω``, does not exist, since ``U² B33/ω²`` is not
+    integrable at ω = 0 (and A(ω, U), B(ω, U) are no Kramers-Kronig pair).
 
     The history is a ring buffer of ``N = ceil(T_trunc/dt)`` past values of ``s`` and ``d``, fixed at construction:
     memory use does not grow with the run. :meth:`advance` must be called after every accepted step (``Simulation``
