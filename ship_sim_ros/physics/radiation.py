@@ -361,7 +361,8 @@ class MemoryForce:
 
     **Zero-speed law.** ``s = [v, w, φ̇, θ̇, ψ̇]`` are the seakeeping velocities (:func:`_seakeeping_velocities`):
     the horizontal velocity of G across the current heading, the vertical velocity of G relative to the water
-    met at speed U, ``w = ż + U θ̃``, and the Euler-angle rates. ``K`` are the zero-speed retardation functions;
+    met at speed U, ``w = ż + U θ̃``, and the Euler-angle rates. U is the run's speed, about which strip theory is
+    linearised (with free surge the surge velocity itself may fall below it in a turn). ``K`` are the zero-speed retardation functions;
     ``A∞`` belongs in the mass matrix, acting on the body accelerations (``ShipDynamics``). The load is returned in
     the body frame (forces rotated, moments taken as Euler-axis moments, exact to first order).
 
