@@ -154,3 +154,82 @@ def test_bad_parameters_exit_with_one_line():
         assert process.returncode == 2, (key, out, err)
         assert len(lines) == 1 and lines[0].startswith("autopilot: error:") and key in lines[0], (key, err)
         assert "Traceback" not in err + out
+
+
+def test_gains_and_setpoint_change_at_runtime(probe, tmp_path):
+    """``ros2 param set`` on the gains and the set-point: the next command uses the new values; a bad value or a
+    start-up parameter is refused with a reason, and the law goes on with the values it had."""
+    from geometry_msgs.msg import TwistStamped
+    from ros_calls import get_parameters, set_parameter, set_parameters
+    from std_msgs.msg import Float64
+
+    commands = probe.subscribe("rudder/command", Float64)
+    heading_pub = probe.publisher("heading", Float64)
+    twist_pub = probe.publisher("twist", TwistStamped)
+    setpoint_pub = probe.publisher("heading/setpoint", Float64)
+    autopilot = probe.start(NodeProcess(AUTOPILOT, tmp_path, probe.domain_id, None, {
+        "respond_to_state": True, "rate_hz": 50.0, "heading_setpoint_deg": 10}))
+    probe.wait_for(lambda: heading_pub.get_subscription_count() and twist_pub.get_subscription_count()
+                   and setpoint_pub.get_subscription_count() and probe.node.count_publishers("/rudder/command"),
+                   30.0, "the autopilot's topics")
+    reference = HeadingAutopilot(0.88, 0.85, 0.0, math.radians(10.0))
+    state = [0]
+
+    def answer(heading_deg: float, yaw_rate: float) -> float:
+        """Publish one state; the autopilot's answer, checked against the reference law."""
+        k = state[0]
+        state[0] += 1
+        heading_pub.publish(Float64(data=math.radians(heading_deg)))
+        twist_pub.publish(twist_message(k * 20_000_000, yaw_rate))
+        probe.wait_for(lambda: len(commands) > k, 10.0, f"the answer to state {k}")
+        assert len(commands) == k + 1
+        expected = reference.command(math.radians(heading_deg), yaw_rate, 0.02)
+        assert commands[k].data == pytest.approx(expected, abs=1e-15), k
+        return commands[k].data
+
+    first = answer(20.0, 0.01)
+    assert first == pytest.approx(0.88 * math.radians(10.0) + 0.85 * 0.01)
+
+    result = set_parameter(probe, "/autopilot", "c1", 0.5)
+    assert result.successful, result.reason
+    reference.c1 = 0.5
+    assert answer(20.0, 0.01) == pytest.approx(0.5 * math.radians(10.0) + 0.85 * 0.01)
+
+    results = set_parameters(probe, "/autopilot", {"c2_s": 2, "heading_setpoint_deg": 15.0})  # an integer too
+    assert all(r.successful for r in results.values()), results
+    reference.c2, reference.heading_reference = 2.0, math.radians(15.0)
+    assert answer(20.0, 0.01) == pytest.approx(0.5 * math.radians(5.0) + 2.0 * 0.01)
+
+    results = set_parameters(probe, "/autopilot", {"ci_per_s": 0.2, "max_rudder_deg": 2.0})
+    assert all(r.successful for r in results.values()), results
+    reference.ci, reference.max_rudder, reference.integral_limit = 0.2, math.radians(2.0), math.radians(2.0)
+    assert answer(30.0, 0.0) == pytest.approx(math.radians(2.0))  # 0.5 * 15 deg, saturated at the new 2 deg
+
+    refused = {
+        ("c1", math.nan): "parameter 'c1': expected a number >= 0 and <= 100, got nan",
+        ("c1", math.inf): "got inf",
+        ("c1", -1.0): "got -1.0",
+        ("c1", 1e30): "got 1e+30",
+        ("c2_s", "high"): "parameter 'c2_s': expected a number >= 0 and <= 1000, got 'high'",
+        ("max_rudder_deg", 0.0): "parameter 'max_rudder_deg': expected a number > 0 and <= 90, got 0.0",
+        ("heading_setpoint_deg", None): "got no value (it cannot be unset)",
+        ("heading_setpoint_deg", 1e30): "expected a number >= -360 and <= 360",
+        ("rate_hz", 20.0): "Trying to set a read-only parameter: rate_hz",
+        ("respond_to_state", False): "read-only parameter: respond_to_state",
+    }
+    for (name, value), reason in refused.items():
+        result = set_parameter(probe, "/autopilot", name, value)
+        assert not result.successful and reason in result.reason, (name, value, result.reason)
+    assert get_parameters(probe, "/autopilot", ["c1", "c2_s", "ci_per_s", "max_rudder_deg", "heading_setpoint_deg",
+                                               "rate_hz"]) == {
+        "c1": 0.5, "c2_s": 2, "ci_per_s": 0.2, "max_rudder_deg": 2.0, "heading_setpoint_deg": 15.0, "rate_hz": 50.0}
+    answer(16.0, 0.0)  # still the accepted values
+    assert "refused a parameter change: parameter 'c1'" in autopilot.output()
+
+    # A heading/setpoint message changes the set-point, and the parameter shows it (in [-180, 180) degrees).
+    setpoint_pub.publish(Float64(data=math.radians(400.0)))
+    probe.wait_for(lambda: "heading set-point 400.00" in autopilot.output(), 10.0, "the set-point message")
+    shown = get_parameters(probe, "/autopilot", ["heading_setpoint_deg"])["heading_setpoint_deg"]
+    assert shown == pytest.approx(40.0, abs=1e-9)
+    reference.heading_reference = math.radians(400.0)
+    answer(41.0, 0.0)

@@ -18,6 +18,13 @@ yaw rate ``twist.twist.angular.z`` (geometry_msgs/TwistStamped, body frame). It 
 
 The set-point is ``heading_setpoint_deg`` when given, else the first heading received (hold the course), and any
 ``heading/setpoint`` message (std_msgs/Float64, rad) replaces it. Non-finite inputs are ignored with a warning.
+
+Runtime parameters (``ros2 param set``): the gains ``c1``, ``c2_s``, ``ci_per_s``, the limits ``max_rudder_deg``,
+``integral_limit_deg`` and the set-point ``heading_setpoint_deg`` take effect at the next command; a bad value
+(NaN, inf, negative, out of range, wrong type) is refused with the one-line reason, and ``rate_hz`` and
+``respond_to_state`` are read-only. ``heading_setpoint_deg`` always shows the set-point in use: a
+``heading/setpoint`` message or the held first heading sets it too (in [−180, 180)). A new ``ci_per_s`` keeps
+the accumulated ∫e.
 """
 
 from __future__ import annotations
@@ -27,7 +34,15 @@ import sys
 from typing import Any
 
 from ..physics.autopilot import HeadingAutopilot
-from .node_support import Param, ParameterError, ShutdownSignals, declare_parameters, run_main, warn_unknown_parameters
+from .node_support import (
+    Param,
+    ParameterError,
+    ShutdownSignals,
+    declare_parameters,
+    run_main,
+    warn_unknown_parameters,
+    watch_parameters,
+)
 from .process_exit import exit_now
 
 __all__ = ["PARAMETERS", "SETPOINT_PARAMETER", "AutopilotNode", "main"]
@@ -36,20 +51,29 @@ PROGRAM = "autopilot"
 
 PARAMETERS: tuple[Param, ...] = (
     Param("rate_hz", "float", 10.0, "command rate on the node's clock; 1/rate_hz is the controller's dt [Hz]",
-          exclusive_minimum=0.0),
+          exclusive_minimum=0.0, maximum=1000.0),
     Param("respond_to_state", "bool", False, "answer each published state (heading + twist) once, no timer"),
-    Param("c1", "float", 0.88, "heading gain [rad rudder / rad error] (thesis Appendix B, test 2)", minimum=0.0),
-    Param("c2_s", "float", 0.85, "yaw-rate gain [s]", minimum=0.0),
-    Param("ci_per_s", "float", 0.0, "integral gain [1/s]; 0 = off", minimum=0.0),
-    Param("max_rudder_deg", "float", 35.0, "command saturation [deg]", exclusive_minimum=0.0),
-    Param("integral_limit_deg", "float", 0.0, "bound on the integral term [deg]; 0 = max_rudder_deg", minimum=0.0),
+    Param("c1", "float", 0.88, "heading gain [rad rudder / rad error] (thesis Appendix B, test 2)", minimum=0.0,
+          maximum=100.0, dynamic=True),
+    Param("c2_s", "float", 0.85, "yaw-rate gain [s]", minimum=0.0, maximum=1000.0, dynamic=True),
+    Param("ci_per_s", "float", 0.0, "integral gain [1/s]; 0 = off", minimum=0.0, maximum=100.0, dynamic=True),
+    Param("max_rudder_deg", "float", 35.0, "command saturation [deg]", exclusive_minimum=0.0, maximum=90.0,
+          dynamic=True),
+    Param("integral_limit_deg", "float", 0.0, "bound on the integral term [deg]; 0 = max_rudder_deg", minimum=0.0,
+          maximum=90.0, dynamic=True),
 )
 SETPOINT_PARAMETER = Param("heading_setpoint_deg", "float", 0.0,
-                           "ENU heading to hold [deg]; not set = the first heading received")
+                           "ENU heading to hold [deg]; not set = the first heading received", minimum=-360.0,
+                           maximum=360.0, dynamic=True)
 
 
 def _stamp_ns(stamp: Any) -> int:
     return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
+
+
+def _wrapped_degrees(angle: float) -> float:
+    """An angle [rad] in degrees in [−180, 180)."""
+    return (math.degrees(angle) + 180.0) % 360.0 - 180.0
 
 
 class AutopilotNode:
@@ -86,6 +110,38 @@ class AutopilotNode:
         node.create_subscription(Float64, "heading/setpoint", self._on_setpoint, qos)
         self.pub_command = node.create_publisher(Float64, "rudder/command", qos)
         self.timer = None if self.respond_to_state else node.create_timer(self.period, self._on_timer)
+        self._showing_setpoint = False
+        watch_parameters(node, (*PARAMETERS, SETPOINT_PARAMETER), self.apply_parameters)
+
+    def apply_parameters(self, changed: dict[str, Any]) -> None:
+        """Accepted runtime changes: the next command uses them."""
+        self.values.update(changed)
+        pilot = self.autopilot
+        if "c1" in changed:
+            pilot.c1 = changed["c1"]
+        if "c2_s" in changed:
+            pilot.c2 = changed["c2_s"]
+        if "ci_per_s" in changed:
+            pilot.ci = changed["ci_per_s"]
+        if "max_rudder_deg" in changed or "integral_limit_deg" in changed:
+            pilot.max_rudder = math.radians(self.values["max_rudder_deg"])
+            pilot.integral_limit = math.radians(self.values["integral_limit_deg"]) or pilot.max_rudder
+        if SETPOINT_PARAMETER.name in changed:
+            if self._showing_setpoint:
+                return  # the parameter only shows a set-point already in use (_show_setpoint)
+            pilot.heading_reference = math.radians(changed[SETPOINT_PARAMETER.name])
+            self.setpoint_known = True
+        self.log.info("parameters: " + ", ".join(f"{name} {value:g}" for name, value in changed.items()))
+
+    def _show_setpoint(self, value: float) -> None:
+        """Keep ``heading_setpoint_deg`` equal to a set-point that came from elsewhere (topic, first heading)."""
+        from rclpy.parameter import Parameter
+
+        self._showing_setpoint = True
+        try:
+            self.node.set_parameters([Parameter(SETPOINT_PARAMETER.name, value=_wrapped_degrees(value))])
+        finally:
+            self._showing_setpoint = False
 
     def _on_setpoint(self, msg: Any) -> None:
         value = float(msg.data)
@@ -94,6 +150,7 @@ class AutopilotNode:
             return
         self.autopilot.heading_reference = value
         self.setpoint_known = True
+        self._show_setpoint(value)
         self.log.info(f"heading set-point {math.degrees(value):.2f}°")
 
     def _on_heading(self, msg: Any) -> None:
@@ -104,6 +161,7 @@ class AutopilotNode:
         if not self.setpoint_known:
             self.autopilot.heading_reference = value
             self.setpoint_known = True
+            self._show_setpoint(value)
             self.log.info(f"holding the initial heading {math.degrees(value):.2f}°")
         self.heading = value
         self.heading_fresh = True
@@ -146,14 +204,17 @@ class AutopilotNode:
 def _read_setpoint(node: Any) -> float | None:
     from rcl_interfaces.msg import ParameterDescriptor
 
-    descriptor = ParameterDescriptor(description=SETPOINT_PARAMETER.description, dynamic_typing=True)
+    descriptor = ParameterDescriptor(description=f"{SETPOINT_PARAMETER.description} "
+                                     f"({SETPOINT_PARAMETER.expectation()}); changes at runtime",
+                                     dynamic_typing=True)
     value = node.declare_parameter(SETPOINT_PARAMETER.name, None, descriptor).value
     if value is None:
         return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise ParameterError(f"parameter '{SETPOINT_PARAMETER.name}': expected a number (or leave it unset to "
-                             f"hold the first heading), got {value!r}")
-    return math.radians(float(value))
+    try:
+        return math.radians(SETPOINT_PARAMETER.coerce(value))
+    except ParameterError:
+        raise ParameterError(f"parameter '{SETPOINT_PARAMETER.name}': expected {SETPOINT_PARAMETER.expectation()} "
+                             f"(or leave it unset to hold the first heading), got {value!r}") from None
 
 
 def _body(args: list[str]) -> int:
@@ -164,7 +225,7 @@ def _body(args: list[str]) -> int:
     node = rclpy.create_node(PROGRAM)
     try:
         try:
-            values = declare_parameters(node, PARAMETERS)
+            values = declare_parameters(node, PARAMETERS, runtime_changes=True)
             setpoint = _read_setpoint(node)
             warn_unknown_parameters(node, (*PARAMETERS, SETPOINT_PARAMETER))
             pilot = AutopilotNode(node, values, setpoint)

@@ -7,6 +7,12 @@
   :class:`ParameterError` print ``<program>: error: ...`` on stderr and exit with status 2, without a traceback.
 - :class:`ShutdownSignals` turns SIGINT and SIGTERM into a flag the node's spin loop polls, so the node can
   finish its work (the recorder closes its MCAP file) before exiting with status 0.
+- Runtime changes (``ros2 param set``): a :class:`Param` with ``dynamic=True`` may change while the node runs;
+  :func:`watch_parameters` validates each change with :func:`check_changes` (the same checks as at start-up) in an
+  ``add_on_set_parameters_callback`` and applies the accepted ones in a post-set callback. A refused change
+  answers ``SetParametersResult(successful=False, reason=...)`` with the one-line message. With
+  ``declare_parameters(..., runtime_changes=True)`` the others are declared read-only, so rclpy refuses them
+  ("Trying to set a read-only parameter: <name>.") and ``ros2 param describe`` shows them as such.
 """
 
 from __future__ import annotations
@@ -20,7 +26,8 @@ from dataclasses import dataclass
 from types import FrameType
 from typing import Any
 
-__all__ = ["Param", "ParameterError", "ShutdownSignals", "declare_parameters", "run_main", "warn_unknown_parameters"]
+__all__ = ["Param", "ParameterError", "ShutdownSignals", "check_changes", "declare_parameters", "run_main",
+           "warn_unknown_parameters", "watch_parameters"]
 
 # Parameters rclpy declares on every node.
 BUILTIN_PARAMETERS = frozenset({"use_sim_time", "start_type_description_service"})
@@ -34,7 +41,8 @@ class ParameterError(ValueError):
 class Param:
     """A node parameter: name, kind (``float``, ``int``, ``bool``, ``str``, ``str_list``), default, meaning.
 
-    ``minimum`` (inclusive) and ``exclusive_minimum`` bound numbers; ``choices`` restricts strings.
+    ``minimum`` (inclusive), ``exclusive_minimum`` and ``maximum`` (inclusive) bound numbers; ``choices``
+    restricts strings. ``dynamic``: the node takes a new value while it runs (:func:`watch_parameters`).
     """
 
     name: str
@@ -44,6 +52,8 @@ class Param:
     minimum: float | None = None
     exclusive_minimum: float | None = None
     choices: tuple[str, ...] | None = None
+    maximum: float | None = None
+    dynamic: bool = False
 
     def expectation(self) -> str:
         """What a valid value is, in words."""
@@ -53,6 +63,9 @@ class Param:
             words += f" > {self.exclusive_minimum:g}"
         elif self.minimum is not None:
             words += f" >= {self.minimum:g}"
+        if self.maximum is not None:
+            words += (" and" if self.exclusive_minimum is not None or self.minimum is not None else "")
+            words += f" <= {self.maximum:g}"
         if self.choices:
             words = "one of " + ", ".join(self.choices)
         return words
@@ -85,21 +98,85 @@ class Param:
             raise fail
         if self.minimum is not None and not value >= self.minimum:
             raise fail
+        if self.maximum is not None and not value <= self.maximum:
+            raise fail
         return value
 
 
-def declare_parameters(node: Any, params: Sequence[Param]) -> dict[str, Any]:
-    """Declare ``params`` on an rclpy node (dynamically typed) and return their checked values by name."""
+def declare_parameters(node: Any, params: Sequence[Param], runtime_changes: bool = False) -> dict[str, Any]:
+    """Declare ``params`` on an rclpy node (dynamically typed) and return their checked values by name.
+
+    ``runtime_changes``: the node watches its ``dynamic`` parameters (:func:`watch_parameters`); the others are
+    declared read-only, so that a change while the node runs is refused instead of silently doing nothing.
+    """
     from rcl_interfaces.msg import ParameterDescriptor
 
     values: dict[str, Any] = {}
     for param in params:
-        descriptor = ParameterDescriptor(description=f"{param.description} ({param.expectation()})",
-                                         dynamic_typing=True)
+        description = f"{param.description} ({param.expectation()})"
+        read_only = runtime_changes and not param.dynamic
+        if runtime_changes:
+            description += "; changes at runtime" if param.dynamic else "; read-only: set at start-up"
+        descriptor = ParameterDescriptor(description=description, dynamic_typing=True, read_only=read_only)
         default = None if param.kind == "str_list" and not param.default else param.default
         declared = node.declare_parameter(param.name, default, descriptor)
         values[param.name] = param.coerce(declared.value)
     return values
+
+
+def check_changes(params: Sequence[Param], changes: Sequence[tuple[str, Any]]) -> dict[str, Any]:
+    """The checked new values of ``changes`` (name, value; ``None`` = unset) to parameters of ``params``.
+
+    Names that are not in ``params`` are left to others (``use_sim_time`` is rclpy's) and not returned. Raises
+    :class:`ParameterError` (one line: the parameter, what is expected, what was given) for a value that does not
+    fit, an unset, or a parameter that is not ``dynamic``.
+    """
+    table = {param.name: param for param in params}
+    values: dict[str, Any] = {}
+    for name, value in changes:
+        param = table.get(name)
+        if param is None:
+            continue
+        if not param.dynamic:
+            raise ParameterError(f"parameter '{name}' cannot change while the node runs (it is read at start-up); "
+                                 "restart the node to change it")
+        if value is None:
+            raise ParameterError(f"parameter '{name}': expected {param.expectation()}, got no value (it cannot be "
+                                 "unset)")
+        values[name] = param.coerce(value)
+    return values
+
+
+def watch_parameters(node: Any, params: Sequence[Param], apply: Callable[[dict[str, Any]], None]) -> None:
+    """Take runtime changes of the ``dynamic`` parameters of ``params`` on an rclpy node.
+
+    Each ``set_parameters`` request (``ros2 param set``, rqt, another node) is validated by :func:`check_changes`
+    in an on-set callback; a refusal answers ``successful=False`` with the one-line reason (and is logged). Once
+    rclpy has stored the accepted values, ``apply`` gets them, checked and converted (``1`` -> ``1.0``), by name.
+    """
+    from rcl_interfaces.msg import SetParametersResult
+
+    log = node.get_logger()
+
+    def changes(parameters: Sequence[Any]) -> list[tuple[str, Any]]:
+        return [(p.name, p.value) for p in parameters]
+
+    def validate(parameters: Sequence[Any]) -> Any:
+        try:
+            check_changes(params, changes(parameters))
+        except ParameterError as error:
+            reason = _one_line(error)
+            log.warning(f"refused a parameter change: {reason}")
+            return SetParametersResult(successful=False, reason=reason)
+        return SetParametersResult(successful=True)
+
+    def applied(parameters: Sequence[Any]) -> None:
+        values = check_changes(params, changes(parameters))
+        if values:
+            apply(values)
+
+    node.add_on_set_parameters_callback(validate)
+    node.add_post_set_parameters_callback(applied)
 
 
 def warn_unknown_parameters(node: Any, params: Sequence[Param]) -> list[str]:
