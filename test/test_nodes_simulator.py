@@ -281,3 +281,193 @@ def test_bad_parameters_exit_with_one_line(tmp_path):
         assert process.returncode == 2, (key, out, err)
         assert len(lines) == 1 and lines[0].startswith("simulator: error:") and key in lines[0], (key, err)
         assert "Traceback" not in err + out
+
+
+def _pose_arrivals(probe: Probe, topic: str = "pose") -> list[tuple[float, float]]:
+    """(wall time received, sim time stamped) of every pose; the probe spins while it waits, so the receive times
+    are those of the messages' arrival (within one spin slice)."""
+    import time
+
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+
+    arrivals: list[tuple[float, float]] = []
+    probe.node.create_subscription(PoseStamped, topic,
+                                   lambda m: arrivals.append((time.monotonic(), stamp_ns(m.header.stamp) * 1e-9)),
+                                   QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
+    return arrivals
+
+
+def _pace(probe: Probe, arrivals: list[tuple[float, float]], what: str, seconds: float = 1.5,
+          settle: float = 0.3) -> float:
+    """Sim seconds per wall second of the poses that arrive from ``settle`` s after now for ``seconds`` s (the
+    slope of a least-squares line of sim time against wall time)."""
+    import time
+
+    since = time.monotonic() + settle
+    probe.wait_for(lambda: arrivals and arrivals[-1][0] >= since + seconds, seconds + settle + 30.0, what)
+    window = np.array([a for a in arrivals if a[0] >= since])
+    assert len(window) >= 10, window
+    return float(np.polyfit(window[:, 0], window[:, 1], 1)[0])
+
+
+def test_pace_parameters_change_at_runtime(probe_factory, tmp_path):
+    """``ros2 param set`` on real_time_factor and mode changes the pace from then on; a bad value or a start-up
+    parameter is refused with a reason, and the values stay as they were."""
+    from ros_calls import get_parameters, set_parameter
+
+    domain = reserve_domain_id()
+    probe = probe_factory(domain)
+    arrivals = _pose_arrivals(probe)
+    sim = probe.start(NodeProcess(SIMULATOR, tmp_path, domain, None, {
+        "scenario": str(BARGE), "mode": "rtf", "real_time_factor": 3.0, "publish_rate_hz": 25.0,
+        "wait_for_subscribers": ["pose"]}))
+    probe.wait_for(lambda: arrivals, 60.0, "the first pose")
+    assert _pace(probe, arrivals, "poses at 3x") == pytest.approx(3.0, rel=0.2)
+
+    result = set_parameter(probe, "/simulator", "real_time_factor", 1.5)
+    assert result.successful, result.reason
+    assert _pace(probe, arrivals, "poses at 1.5x") == pytest.approx(1.5, rel=0.2)
+    result = set_parameter(probe, "/simulator", "mode", "realtime")
+    assert result.successful, result.reason
+    assert _pace(probe, arrivals, "poses in real time") == pytest.approx(1.0, rel=0.2)
+
+    refused = {
+        ("mode", "warp"): "parameter 'mode': expected one of realtime, fast, rtf, got 'warp'",
+        ("mode", None): "parameter 'mode': expected one of realtime, fast, rtf, got no value (it cannot be unset)",
+        ("real_time_factor", math.nan): "parameter 'real_time_factor': expected a number > 0 and <= 1000, got nan",
+        ("real_time_factor", -math.inf): "got -inf",
+        ("real_time_factor", -1.0): "got -1.0",
+        ("real_time_factor", 1e30): "got 1e+30",
+        ("real_time_factor", "fast"): "got 'fast'",
+        ("dt", 0.01): "Trying to set a read-only parameter: dt",
+        ("scenario", "scenarios/default.yaml"): "read-only parameter: scenario",
+    }
+    for (name, value), reason in refused.items():
+        result = set_parameter(probe, "/simulator", name, value)
+        assert not result.successful and reason in result.reason, (name, value, result.reason)
+    assert get_parameters(probe, "/simulator", ["mode", "real_time_factor", "dt"]) == {
+        "mode": "realtime", "real_time_factor": 1.5, "dt": 0.02}
+    assert "refused a parameter change: parameter 'real_time_factor'" in sim.output()
+    assert probe.stop_all()["simulator"] == 0
+
+
+def test_pause_resume_and_reset_services(probe_factory, tmp_path):
+    """std_srvs/Trigger ``pause`` holds the simulation (no state, no /clock, until ``resume``, which goes on from
+    the next step); ``reset`` publishes the initial state at t = 0 at once and the run starts over exactly."""
+    import time
+
+    from geometry_msgs.msg import PoseStamped
+    from ros_calls import trigger
+    from rosgraph_msgs.msg import Clock
+
+    domain = reserve_domain_id()
+    probe = probe_factory(domain)
+    poses = probe.subscribe("pose", PoseStamped)
+    clocks = probe.subscribe("/clock", Clock)
+    probe.start(NodeProcess(SIMULATOR, tmp_path, domain, None, {
+        "scenario": str(BARGE), "mode": "rtf", "real_time_factor": 2.0, "publish_clock": True,
+        "wait_for_subscribers": ["pose"]}))
+
+    def stamps() -> list[int]:
+        return [stamp_ns(p.header.stamp) for p in poses]
+
+    probe.wait_for(lambda: poses and stamp_ns(poses[-1].header.stamp) >= 500_000_000, 60.0, "0.5 s of poses")
+    initial = poses[0]
+    assert stamp_ns(initial.header.stamp) == 0
+
+    paused = trigger(probe, "/pause")
+    assert paused.success, paused.message
+    held = round(float(re.fullmatch(r"paused at t = ([\d.]+) s", paused.message).group(1)) * 1e9)
+    probe.wait_for(lambda: held in stamps(), 10.0, "the state of the step the pause came in")
+    count = len(poses)
+    # The claim is an absence, so this waits on the wall clock: one second, 100 states at this pace if not paused.
+    end = time.monotonic() + 1.0
+    probe.wait_for(lambda: time.monotonic() > end, 10.0, "one wall second of pause")
+    assert len(poses) == count and stamps()[-1] == held
+    assert max(stamp_ns(c.clock) for c in clocks) == held
+    again = trigger(probe, "/pause")
+    assert not again.success and again.message == paused.message.replace("paused", "already paused")
+
+    resumed = trigger(probe, "/resume")
+    assert resumed.success and resumed.message == f"resumed at t = {held * 1e-9:.6f} s"
+    probe.wait_for(lambda: len(poses) > count + 10, 20.0, "poses after resume")
+    assert stamps()[count] == held + 20_000_000  # on from the next step: nothing skipped, nothing repeated
+    assert not trigger(probe, "/resume").success
+
+    before = len(poses)
+    reset = trigger(probe, "/reset")
+    assert reset.success and reset.message.startswith("reset to the initial state at t = 0 s"), reset.message
+    probe.wait_for(lambda: 0 in stamps()[before:], 10.0, "the initial state after the reset")
+    first = before + stamps()[before:].index(0)
+    run = stamps()[:first]
+    assert run == sorted(run) and len(set(run)) == len(run)  # the first run, up to the reset, in order
+    assert poses[first].pose == initial.pose  # the next pose: the initial state at t = 0
+    probe.wait_for(lambda: stamps()[-1] >= 500_000_000 and stamps()[-1] < run[-1], 30.0, "0.5 s after the reset")
+    # The same scenario from the same state with its memory started over: the same poses, bit for bit.
+    earlier = {stamp_ns(p.header.stamp): p.pose for p in poses[:first]}
+    again_run = poses[first:]
+    assert [stamp_ns(p.header.stamp) for p in again_run] == list(range(0, stamps()[-1] + 1, 20_000_000))
+    for pose in again_run:
+        assert pose.pose == earlier[stamp_ns(pose.header.stamp)], stamp_ns(pose.header.stamp)
+    clock_ns = [stamp_ns(c.clock) for c in clocks]
+    assert any(b == 0 < a for a, b in zip(clock_ns, clock_ns[1:]))  # /clock went back to 0 at the reset
+    assert probe.stop_all()["simulator"] == 0
+
+
+def test_pause_and_reset_in_lockstep(probe_factory, tmp_path):
+    """Lockstep: a pause while the simulator waits for a command holds there; the command that arrives during the
+    pause is used after resume (no timeout while paused); a reset publishes t = 0 and waits for its answer."""
+    import time
+
+    from geometry_msgs.msg import PoseStamped, Vector3Stamped
+    from ros_calls import trigger
+
+    domain = reserve_domain_id()
+    probe = probe_factory(domain)
+    poses = probe.subscribe("pose", PoseStamped)
+    answers = probe.publisher("rudder/command_stamped", Vector3Stamped)
+    holding: list = [False]  # True: keep the next state's answer back (it goes in holding[1])
+
+    def send(pose) -> None:
+        msg = Vector3Stamped()
+        msg.header.stamp = pose.header.stamp
+        msg.vector.x = 0.01
+        answers.publish(msg)
+
+    def answer(pose) -> None:  # the controller: each state answered at once, stamped with its time
+        if holding[0]:
+            holding[:] = [False, pose]
+        else:
+            send(pose)
+
+    probe.node.create_subscription(PoseStamped, "pose", answer, 100)
+    sim = probe.start(NodeProcess(SIMULATOR, tmp_path, domain, None, {
+        "scenario": str(BARGE), "mode": "fast", "lockstep": True, "lockstep_timeout_s": 1.0}))
+
+    def stamps() -> list[int]:
+        return [stamp_ns(p.header.stamp) for p in poses]
+
+    probe.wait_for(lambda: poses and stamps()[-1] >= 400_000_000, 60.0, "0.4 s of lockstep")
+    holding[0] = True
+    probe.wait_for(lambda: len(holding) == 2, 10.0, "a state whose answer is kept back")
+    waiting = stamp_ns(holding[1].header.stamp)
+    paused = trigger(probe, "/pause")  # the simulator is waiting for the answer to `waiting`
+    assert paused.message == f"paused at t = {waiting * 1e-9:.6f} s"
+    send(holding[1])
+    count = len(poses)
+    end = time.monotonic() + 1.3  # an absence: longer than lockstep_timeout_s
+    probe.wait_for(lambda: time.monotonic() > end, 10.0, "1.3 wall seconds of pause")
+    assert len(poses) == count and stamps()[-1] == waiting
+    assert trigger(probe, "/resume").success
+    probe.wait_for(lambda: len(poses) > count + 5, 20.0, "lockstep after resume")
+    assert stamps()[count] == waiting + 20_000_000
+
+    before = len(poses)
+    assert trigger(probe, "/reset").success
+    probe.wait_for(lambda: 0 in stamps()[before:], 10.0, "t = 0 after the reset")
+    first = before + stamps()[before:].index(0)
+    probe.wait_for(lambda: len(poses) > first + 10, 20.0, "lockstep after the reset")
+    assert stamps()[first:first + 11] == list(range(0, 220_000_000, 20_000_000))
+    assert probe.stop_all()["simulator"] == 0
+    assert re.search(r"lockstep timeouts 0, .*resets 1, pauses 1", sim.output()), sim.output()[-2000:]

@@ -33,12 +33,22 @@ Vector3Stamped, ``vector.x`` in rad, stamp = the state it answers). NaN and inf 
 warning; the steering gear saturates and rate-limits the rest. Without a command for ``command_timeout_s`` of sim
 time the rudder holds the last command (``hold``) or goes to midships (``centre``).
 
+Services (std_srvs/srv/Trigger, relative names): ``reset`` puts the simulation back to the scenario's initial state
+at t = 0 (the radiation memory restarts, the rudder and its command are back at their initial values) and publishes
+that state at once; ``pause`` holds the simulation at the current step (the state of that step is the last one
+published, sim time and ``/clock`` stop) until ``resume``. Each answers ``success`` and a message with the sim time;
+pausing a paused simulation or resuming a running one answers ``success: false``.
+
+Runtime parameters (``ros2 param set``): ``mode`` and ``real_time_factor`` change the pace from the next step on
+(:mod:`.pacing`); a bad value is refused with the one-line reason; every other parameter is read-only.
+
 Lockstep (``lockstep: true``): see :class:`Lockstep` and the README section "ROS 2 nodes". A diverging simulation
 stops the node with a one-line error and exit status 1; nothing non-finite is ever published.
 """
 
 from __future__ import annotations
 
+import copy
 import fnmatch
 import math
 import sys
@@ -54,13 +64,22 @@ from ..config import ConfigError, resolve_config_path
 from ..physics.dynamics import SimulationDiverged
 from ..physics.kinematics import rotation_matrix
 from ..physics.waves import wavenumber
-from .node_support import Param, ParameterError, ShutdownSignals, declare_parameters, run_main, warn_unknown_parameters
+from .node_support import (
+    Param,
+    ParameterError,
+    ShutdownSignals,
+    declare_parameters,
+    run_main,
+    warn_unknown_parameters,
+    watch_parameters,
+)
+from .pacing import MODES, Schedule, pace_factor
 from .process_exit import exit_now
 
 if TYPE_CHECKING:
     from ..scenario import ScenarioSimulation
 
-__all__ = ["PARAMETERS", "Lockstep", "SimulatorNode", "main", "quaternion_from_euler", "stamp_nanoseconds",
+__all__ = ["MODES", "PARAMETERS", "Lockstep", "SimulatorNode", "main", "quaternion_from_euler", "stamp_nanoseconds",
            "time_message", "wrap_heading"]
 
 PROGRAM = "simulator"
@@ -68,7 +87,6 @@ STATE_QOS_DEPTH = 1000
 """History depth of the reliable state publishers. In ``fast`` mode a run publishes thousands of states a second;
 a reliable reader that falls behind (a recorder, a test probe on a loaded machine) still gets every one of the
 last ``STATE_QOS_DEPTH`` unacknowledged states, where a depth of 10 let the writer overwrite them."""
-MODES = ("realtime", "fast", "rtf")
 TIMEOUT_POLICIES = ("hold", "centre")
 MAX_LAG_S = 0.5
 """In paced modes, a simulation more than this far (wall seconds) behind its schedule restarts the schedule."""
@@ -76,15 +94,21 @@ SPIN_SLICE_S = 0.05
 """Longest single wait, so that a SIGINT or SIGTERM is seen promptly."""
 MATCH_GRACE_S = 2.0
 """Lockstep start: how long to wait, once a controller is there, for every subscriber in the graph to match."""
+MAX_DT_S = 1.0
+"""Largest RK4 step accepted [s]: the models' periods (roll, encounter) are seconds long."""
+MAX_REAL_TIME_FACTOR = 1000.0
+"""Largest ``real_time_factor`` accepted; beyond that, ``mode: fast`` says what is meant."""
 
 PARAMETERS: tuple[Param, ...] = (
     Param("scenario", "str", "scenarios/default.yaml", "scenario YAML file (absolute, relative to the working "
           "folder, or under config/)"),
-    Param("dt", "float", 0.02, "RK4 time step; replaces the scenario's time_step_s [s]", exclusive_minimum=0.0),
+    Param("dt", "float", 0.02, "RK4 time step; replaces the scenario's time_step_s [s]", exclusive_minimum=0.0,
+          maximum=MAX_DT_S),
     Param("publish_rate_hz", "float", 50.0, "state publication rate in sim time [Hz]", exclusive_minimum=0.0),
     Param("mode", "str", "realtime", "pacing: realtime, fast (as fast as possible) or rtf (real_time_factor)",
-          choices=MODES),
-    Param("real_time_factor", "float", 1.0, "sim seconds per wall second in mode rtf", exclusive_minimum=0.0),
+          choices=MODES, dynamic=True),
+    Param("real_time_factor", "float", 1.0, "sim seconds per wall second in mode rtf", exclusive_minimum=0.0,
+          maximum=MAX_REAL_TIME_FACTOR, dynamic=True),
     Param("lockstep", "bool", False, "advance only when the command for the published state has arrived"),
     Param("lockstep_timeout_s", "float", 1.0, "lockstep: wall time to wait for a command; 0 = forever [s]",
           minimum=0.0),
@@ -201,6 +225,7 @@ class SimulatorNode:
         from rclpy.qos import QoSProfile, ReliabilityPolicy
         from rosgraph_msgs.msg import Clock
         from std_msgs.msg import Float64
+        from std_srvs.srv import Trigger
 
         self.node = node
         self.values = values
@@ -209,8 +234,7 @@ class SimulatorNode:
         self.rudder = run.model.rudder
         self.log = node.get_logger()
         dt = self.sim.dt
-        self.mode = values["mode"]
-        self.real_time_factor = {"realtime": 1.0, "fast": math.inf, "rtf": values["real_time_factor"]}[self.mode]
+        self.schedule = Schedule(pace_factor(values["mode"], values["real_time_factor"]), time.monotonic(), 0.0)
         self.lockstep_enabled = values["lockstep"]
         self.lockstep = Lockstep()
         self.steps_per_period = 1
@@ -280,6 +304,92 @@ class SimulatorNode:
         self.forces_time: float | None = None
         self.rtf_window: deque[tuple[float, float]] = deque()
         self.real_time_factor_measured = 0.0
+
+        # reset, pause, resume: the initial simulation is kept (with its rudder, which the copy shares) and copied
+        # again at each reset, so that every force model's state (the radiation memory) starts over exactly.
+        self._initial = copy.deepcopy((self.sim, self.rudder))
+        self.started = False
+        self.paused = False
+        self.generation = 0
+        """Incremented by each reset: a loop iteration of an older generation drops what it had computed."""
+        self.resets = 0
+        self.pauses = 0
+        self.hold_time: float | None = None
+        """Lockstep: the end of the control period being stepped (a pause takes effect there), else None."""
+        self.srv_reset = node.create_service(Trigger, "reset", self._on_reset)
+        self.srv_pause = node.create_service(Trigger, "pause", self._on_pause)
+        self.srv_resume = node.create_service(Trigger, "resume", self._on_resume)
+        watch_parameters(node, PARAMETERS, self.apply_parameters)
+
+    @property
+    def real_time_factor(self) -> float:
+        """Sim seconds per wall second of the current mode (``inf``: fast)."""
+        return self.schedule.factor
+
+    # -- runtime parameters and services --------------------------------------------------------------------
+
+    def apply_parameters(self, changed: dict[str, Any]) -> None:
+        """Accepted runtime changes (``mode``, ``real_time_factor``): the new pace applies from now on."""
+        self.values.update(changed)
+        factor = pace_factor(self.values["mode"], self.values["real_time_factor"])
+        if factor != self.schedule.factor:
+            self.schedule.change(factor, time.monotonic(), self.sim.t)
+            self.rtf_window.clear()
+        pace = "as fast as possible" if math.isinf(factor) else f"{factor:g} sim s per wall s"
+        self.log.info(f"{', '.join(f'{k} = {v}' for k, v in changed.items())}: mode {self.values['mode']}, {pace} "
+                      f"from t = {self.sim.t:.3f} s")
+
+    def reset(self) -> float:
+        """Back to the scenario's initial state at t = 0; publishes it when running. Returns the time left."""
+        left = self.sim.t
+        self.sim, self.rudder = copy.deepcopy(self._initial)
+        self.command = self.rudder.command if self.rudder is not None else 0.0
+        self.last_command_time = None
+        self.timed_out = False
+        self.forces_time = None
+        self.step_cost_sum, self.step_cost_count = 0.0, 0
+        self.rtf_window.clear()
+        self.lockstep.close()
+        self.hold_time = None
+        self.generation += 1
+        self.resets += 1
+        self.schedule.restart(time.monotonic(), self.sim.t)
+        if self.started:
+            self.publish_clock()
+            if self.lockstep_enabled:
+                self.lockstep.open(stamp_nanoseconds(self.sim.t), time.time_ns())
+            self.publish_state()
+        return left
+
+    def _on_reset(self, request: Any, response: Any) -> Any:
+        left = self.reset()
+        response.success = True
+        response.message = f"reset to the initial state at t = 0 s (from t = {left:.6f} s)" + (
+            "; still paused" if self.paused else "")
+        self.log.info(response.message)
+        return response
+
+    def _on_pause(self, request: Any, response: Any) -> Any:
+        hold = self.sim.t if self.hold_time is None else self.hold_time
+        if self.paused:
+            response.success, response.message = False, f"already paused at t = {hold:.6f} s"
+            return response
+        self.paused = True
+        self.pauses += 1
+        response.success, response.message = True, f"paused at t = {hold:.6f} s"
+        self.log.info(response.message)
+        return response
+
+    def _on_resume(self, request: Any, response: Any) -> Any:
+        if not self.paused:
+            response.success, response.message = False, f"not paused (running at t = {self.sim.t:.6f} s)"
+            return response
+        self.paused = False
+        self.schedule.restart(time.monotonic(), self.sim.t)
+        self.rtf_window.clear()
+        response.success, response.message = True, f"resumed at t = {self.sim.t:.6f} s"
+        self.log.info(response.message)
+        return response
 
     # -- commands -------------------------------------------------------------------------------------------
 
@@ -455,8 +565,10 @@ class SimulatorNode:
                 f"published); commands accepted {self.accepted_commands}, rejected {self.rejected_commands}")
         if self.lockstep_enabled:
             text += f"; lockstep timeouts {self.lockstep_timeouts}, commands dropped {self.lockstep.dropped}"
-        if math.isfinite(self.real_time_factor):
+        if self.schedule.paced or self.missed_deadlines or self.schedule_restarts:
             text += f"; missed deadlines {self.missed_deadlines}, schedule restarts {self.schedule_restarts}"
+        if self.resets or self.pauses:
+            text += f"; resets {self.resets}, pauses {self.pauses}"
         return text
 
 
@@ -536,12 +648,16 @@ class _Loop:
             self.executor.spin_once(timeout_sec=0.01)
         return False
 
-    def wait_for_command(self) -> None:
-        """Lockstep: wait for the command for the state just published, or time out."""
+    def wait_for_command(self, generation: int) -> bool:
+        """Lockstep: wait for the command for the state just published, or time out; True when the period may
+        be stepped. False when a pause, a reset or a signal came first: the period stays open (a reset opened
+        a new one), and the wait starts over (with a full timeout) when the loop comes back to it."""
         s = self.s
         timeout = s.values["lockstep_timeout_s"]
         end = time.monotonic() + timeout if timeout > 0 else math.inf
-        while not self.signals.requested and s.lockstep.command is None:
+        while s.lockstep.command is None:
+            if self.signals.requested or s.paused or s.generation != generation:
+                return False
             remaining = end - time.monotonic()
             if remaining <= 0.0:
                 s.lockstep_timeouts += 1
@@ -552,52 +668,71 @@ class _Loop:
                 break
             self.executor.spin_once(timeout_sec=min(remaining, SPIN_SLICE_S))
         s.lockstep.close()
+        return True
+
+    def wait_until_due(self, generation: int) -> None:
+        """After a step: count a missed deadline (or restart a schedule too far behind), then take callbacks
+        until the step's state is due on the (current) schedule. A pause or a reset ends the wait at once."""
+        s = self.s
+        schedule = s.schedule
+        if schedule.paced:
+            now = time.monotonic()
+            lag = now - schedule.deadline(s.sim.t)
+            if lag > MAX_LAG_S:
+                s.schedule_restarts += 1
+                s.log.warning(f"{lag:.2f} s behind the real-time schedule at t = {s.sim.t:.2f} s: "
+                              "restarting the schedule", throttle_duration_sec=5.0)
+                schedule.restart(now, s.sim.t)
+            elif lag > schedule.step_wall(s.sim.dt):
+                s.missed_deadlines += 1
+        while True:
+            # The deadline is read again after every slice: a new pace (a parameter) applies within one slice.
+            remaining = max(0.0, schedule.deadline(s.sim.t) - time.monotonic()) if schedule.paced else 0.0
+            self.executor.spin_once(timeout_sec=min(remaining, SPIN_SLICE_S))
+            if self.signals.requested or s.paused or s.generation != generation:
+                return
+            if not schedule.paced or schedule.deadline(s.sim.t) <= time.monotonic():
+                return
 
     def run(self) -> int:
         s = self.s
-        paced = math.isfinite(s.real_time_factor)
         if not self.wait_for_start():
             return 0
-        wall_origin = time.monotonic()
-        sim_origin = s.sim.t
-        step_wall = s.sim.dt / s.real_time_factor if paced else 0.0
+        s.started = True
+        s.schedule.restart(time.monotonic(), s.sim.t)
         s.publish_clock()
         self._publish(s.lockstep_enabled)
         announced_finish = False
         while not self.signals.requested:
-            if s.finished():
-                if not announced_finish:
+            if s.paused or s.finished():
+                if s.finished() and not announced_finish:
                     announced_finish = True
                     s.log.info(f"reached duration_s = {s.duration:g} s; holding the final state")
-                self.spin_for(SPIN_SLICE_S)
+                self.spin_for(SPIN_SLICE_S)  # services, parameters and commands go on
                 continue
+            announced_finish = False
+            generation = s.generation
             if s.lockstep_enabled:
-                self.wait_for_command()
-                if self.signals.requested:
-                    break
+                if not self.wait_for_command(generation):
+                    continue
             else:
                 s._check_command_age()
             steps = s.steps_per_period if s.lockstep_enabled else 1
+            if s.lockstep_enabled:
+                s.hold_time = s.sim.t + steps * s.sim.dt
             for _ in range(steps):
                 s.step()
-                if paced:
-                    deadline = wall_origin + (s.sim.t - sim_origin) / s.real_time_factor
-                    lag = time.monotonic() - deadline
-                    if lag > MAX_LAG_S:
-                        s.schedule_restarts += 1
-                        s.log.warning(f"{lag:.2f} s behind the real-time schedule at t = {s.sim.t:.2f} s: "
-                                      "restarting the schedule", throttle_duration_sec=5.0)
-                        wall_origin, sim_origin = time.monotonic(), s.sim.t
-                    elif lag > step_wall:
-                        s.missed_deadlines += 1
-                    self.spin_for(max(0.0, deadline - time.monotonic()))
-                else:
-                    self.spin_for(0.0)
+                self.wait_until_due(generation)
+                if s.generation != generation:
+                    break  # reset while waiting: this step belonged to the run before it
                 s.publish_clock()
                 if not s.lockstep_enabled and s.steps % s.publish_every == 0:
                     self._publish(False)
                 if s.finished():
                     break
+            if s.generation != generation:
+                continue
+            s.hold_time = None
             if s.lockstep_enabled:
                 self._publish(not s.finished())
         return 0
@@ -611,7 +746,7 @@ class _Loop:
 
 def build_simulator(node: Any) -> SimulatorNode:
     """Read the parameters of ``node``, build the scenario's simulation and the node's topics."""
-    values = declare_parameters(node, PARAMETERS)
+    values = declare_parameters(node, PARAMETERS, runtime_changes=True)
     warn_unknown_parameters(node, PARAMETERS)
     from ..scenario import build_simulation, load_scenario  # scipy: imported once the parameters are known good
 

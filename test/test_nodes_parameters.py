@@ -1,0 +1,122 @@
+"""Runtime parameter checks and the simulator's pacing, without ROS (node_support.check_changes, nodes.pacing).
+
+What ``ros2 param set`` gets from the simulator and the autopilot is decided here: which parameters may change
+while a node runs, and the one-line reason for a refused value. The DDS tests (test_nodes_simulator.py,
+test_nodes_autopilot.py) check that the nodes answer with these reasons and use the accepted values.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from ship_sim_ros.nodes import autopilot, simulator
+from ship_sim_ros.nodes.node_support import Param, ParameterError, check_changes
+from ship_sim_ros.nodes.pacing import Schedule, pace_factor
+
+SIMULATOR_DYNAMIC = {"mode", "real_time_factor"}
+AUTOPILOT_DYNAMIC = {"c1", "c2_s", "ci_per_s", "max_rudder_deg", "integral_limit_deg", "heading_setpoint_deg"}
+AUTOPILOT_TABLE = (*autopilot.PARAMETERS, autopilot.SETPOINT_PARAMETER)
+
+
+def test_which_parameters_change_at_runtime():
+    """README: the simulator's mode and real_time_factor, the autopilot's gains, limits and set-point."""
+    assert {p.name for p in simulator.PARAMETERS if p.dynamic} == SIMULATOR_DYNAMIC
+    assert {p.name for p in AUTOPILOT_TABLE if p.dynamic} == AUTOPILOT_DYNAMIC
+
+
+def test_accepted_changes_are_checked_and_converted():
+    assert check_changes(simulator.PARAMETERS, [("mode", "fast"), ("real_time_factor", 3)]) == {
+        "mode": "fast", "real_time_factor": 3.0}
+    values = check_changes(AUTOPILOT_TABLE, [("c1", 1), ("c2_s", 2.5), ("heading_setpoint_deg", -90)])
+    assert values == {"c1": 1.0, "c2_s": 2.5, "heading_setpoint_deg": -90.0}
+    assert isinstance(values["c1"], float)
+    # Parameters the node does not own (rclpy's use_sim_time) are left to their owner.
+    assert check_changes(AUTOPILOT_TABLE, [("use_sim_time", True)]) == {}
+
+
+@pytest.mark.parametrize(("table", "name", "value", "words"), [
+    (simulator.PARAMETERS, "real_time_factor", math.nan, "got nan"),
+    (simulator.PARAMETERS, "real_time_factor", math.inf, "got inf"),
+    (simulator.PARAMETERS, "real_time_factor", -2.0, "> 0 and <= 1000"),
+    (simulator.PARAMETERS, "real_time_factor", 0.0, "got 0.0"),
+    (simulator.PARAMETERS, "real_time_factor", 1e30, "got 1e+30"),
+    (simulator.PARAMETERS, "real_time_factor", "fast", "expected a number"),
+    (simulator.PARAMETERS, "real_time_factor", True, "got True"),
+    (simulator.PARAMETERS, "mode", "warp", "one of realtime, fast, rtf, got 'warp'"),
+    (simulator.PARAMETERS, "mode", 1, "got 1"),
+    (simulator.PARAMETERS, "mode", None, "cannot be unset"),
+    (AUTOPILOT_TABLE, "c1", math.nan, "expected a number >= 0 and <= 100, got nan"),
+    (AUTOPILOT_TABLE, "c1", -0.5, "got -0.5"),
+    (AUTOPILOT_TABLE, "c1", 1e30, "got 1e+30"),
+    (AUTOPILOT_TABLE, "c2_s", -math.inf, "got -inf"),
+    (AUTOPILOT_TABLE, "ci_per_s", "high", "got 'high'"),
+    (AUTOPILOT_TABLE, "max_rudder_deg", 0.0, "> 0 and <= 90"),
+    (AUTOPILOT_TABLE, "max_rudder_deg", 180.0, "got 180.0"),
+    (AUTOPILOT_TABLE, "heading_setpoint_deg", 1e30, ">= -360 and <= 360"),
+    (AUTOPILOT_TABLE, "heading_setpoint_deg", None, "cannot be unset"),
+])
+def test_refused_values_name_the_parameter_and_the_expectation(table, name, value, words):
+    with pytest.raises(ParameterError) as refused:
+        check_changes(table, [(name, value)])
+    reason = str(refused.value)
+    assert reason.startswith(f"parameter '{name}'") and words in reason
+    assert "\n" not in reason
+
+
+@pytest.mark.parametrize(("table", "name", "value"), [
+    (simulator.PARAMETERS, "dt", 0.01), (simulator.PARAMETERS, "scenario", "scenarios/default.yaml"),
+    (simulator.PARAMETERS, "lockstep", True), (AUTOPILOT_TABLE, "rate_hz", 20.0),
+    (AUTOPILOT_TABLE, "respond_to_state", True),
+])
+def test_start_up_parameters_are_refused_at_runtime(table, name, value):
+    with pytest.raises(ParameterError, match=f"parameter '{name}' cannot change while the node runs"):
+        check_changes(table, [(name, value)])
+
+
+def test_one_bad_value_refuses_the_whole_request():
+    with pytest.raises(ParameterError, match="c2_s"):
+        check_changes(AUTOPILOT_TABLE, [("c1", 0.5), ("c2_s", math.nan)])
+
+
+def test_start_up_checks_take_the_maximum_too():
+    """The same bounds hold in a params file or ``-p`` at start-up (Param.coerce)."""
+    param = Param("gain", "float", 1.0, "a gain", minimum=0.0, maximum=10.0)
+    assert param.expectation() == "a number >= 0 and <= 10"
+    assert param.coerce(10) == 10.0
+    with pytest.raises(ParameterError, match="got 10.5"):
+        param.coerce(10.5)
+    assert Param("x", "float", 0.0, "", maximum=5.0).expectation() == "a number <= 5"
+
+
+def test_pace_factors_of_the_modes():
+    assert pace_factor("realtime", 7.0) == 1.0
+    assert pace_factor("rtf", 7.0) == 7.0
+    assert math.isinf(pace_factor("fast", 7.0))
+    with pytest.raises(ValueError, match="mode"):
+        pace_factor("warp", 1.0)
+    with pytest.raises(ValueError, match="real_time_factor"):
+        pace_factor("rtf", 0.0)
+
+
+def test_schedule_deadlines_follow_a_new_pace_from_the_change_on():
+    schedule = Schedule(2.0, wall_now=100.0, sim_now=0.0)
+    assert schedule.paced
+    assert schedule.deadline(10.0) == pytest.approx(105.0)  # 10 s of sim time at 2x: 5 wall seconds
+    assert schedule.step_wall(0.02) == pytest.approx(0.01)
+    # At wall time 103 (sim t = 6 s) the factor becomes 0.5: t = 8 s is due 4 wall seconds later, not at 104.
+    schedule.change(0.5, wall_now=103.0, sim_now=6.0)
+    assert schedule.deadline(6.0) == pytest.approx(103.0)
+    assert schedule.deadline(8.0) == pytest.approx(107.0)
+    assert schedule.restarts == 1
+    schedule.change(math.inf, wall_now=107.0, sim_now=8.0)  # fast: everything is due now
+    assert not schedule.paced and schedule.deadline(1e6) == -math.inf and schedule.step_wall(0.02) == 0.0
+
+
+def test_schedule_restart_after_a_pause_has_no_catch_up():
+    """Resumed after 60 wall seconds of pause, the next step is due one step later, not 60 s in the past."""
+    schedule = Schedule(1.0, wall_now=0.0, sim_now=0.0)
+    assert schedule.deadline(5.0) == pytest.approx(5.0)
+    schedule.restart(wall_now=65.0, sim_now=5.0)
+    assert schedule.deadline(5.02) == pytest.approx(65.02)
