@@ -1,12 +1,13 @@
 # Parameters of the simulator node (ship_sim_ros/nodes/simulator.py); these are its defaults.
 #   ros2 run ship_sim_ros simulator --ros-args --params-file config/simulator.yaml -r __ns:=/ship1
+# 'runtime': also changes while the node runs (ros2 param set); the others are read-only.
 /**:
   ros__parameters:
     scenario: scenarios/default.yaml   # absolute, relative to the working folder, or under config/
     dt: 0.02                           # RK4 time step [s]; replaces the scenario's time_step_s
     publish_rate_hz: 50.0              # state publication rate in sim time (a whole number of steps)
-    mode: realtime                     # realtime | fast (as fast as possible) | rtf (real_time_factor)
-    real_time_factor: 1.0              # sim seconds per wall second in mode rtf
+    mode: realtime                     # realtime | fast (as fast as possible) | rtf (real_time_factor); runtime
+    real_time_factor: 1.0              # sim seconds per wall second in mode rtf (at most 1000); runtime
     lockstep: false                    # advance only when the command for the published state has arrived
     lockstep_timeout_s: 1.0            # lockstep: wall time to wait for that command; 0 = forever
     control_period_s: 0.0              # lockstep: sim time between published states, a multiple of dt; 0 = dt
