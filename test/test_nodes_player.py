@@ -100,23 +100,28 @@ def record_irregular_log(tmp_path):
 def test_replays_a_recorder_file_at_its_timing_times_the_rate(tmp_path):
     from geometry_msgs.msg import PoseStamped
     from std_msgs.msg import Float64
+    from visualization_msgs.msg import Marker
 
     bag = record_irregular_log(tmp_path)
     logged = [m for m in iter_messages(bag) if m.topic in ("/ship1/value", "/ship1/pose")]
     assert len(logged) == 200
+    markers = sum(1 for m in iter_messages(bag) if m.topic == "/ship1/hull_marker")
+    assert markers >= 1
     rate = 2.0
     received = Received()
     domain = reserve_domain_id()
     with probe_node(domain) as node:
         node.create_subscription(Float64, "/ship1/value", received.callback("/ship1/value"), reliable())
         node.create_subscription(PoseStamped, "/ship1/pose", received.callback("/ship1/pose"), reliable())
+        node.create_subscription(Marker, "/ship1/hull_marker", received.callback("/ship1/hull_marker"), reliable())
         player = start_node("player", ["-p", f"input:={bag}", "-p", f"rate:={rate}",
                                        "-p", "wait_for_subscribers_s:=20.0", "-p", "realtime_priority:=10"], domain)
-        wait_for(lambda: received.count() == len(logged), 30, "every replayed message", player)
+        wait_for(lambda: received.count() == len(logged) + markers, 30, "every replayed message", player)
         status, out, err = finish(player)
     assert status == 0, err
-    # /tf and the hull marker need tf2_msgs and visualization_msgs, which are not installed: skipped, said so.
-    assert "skipping /tf" in err and "skipping /ship1/hull_marker" in err
+    # /tf needs tf2_msgs, which has no wheel: skipped, said so. The hull marker is visualization_msgs': played.
+    assert "skipping /tf" in err and "skipping /ship1/hull_marker" not in err
+    assert [m.header.frame_id for m, _ in received.of("/ship1/hull_marker")] == ["base_link"] * markers
     assert [m.data for m, _ in received.of("/ship1/value")] == [float(i) for i in range(150)]
     assert [m.pose.position.x for m, _ in received.of("/ship1/pose")] == [float(i) for i in range(0, 150, 3)]
 
@@ -133,7 +138,7 @@ def test_replays_a_recorder_file_at_its_timing_times_the_rate(tmp_path):
     assert span > 0.5
     slope = theilslopes(sent_s, due_s).slope
     assert slope == pytest.approx(1.0, abs=0.02), f"replayed at {slope:.3f} of the due pace"
-    assert "timing error" in out and "published 200 messages" in out
+    assert "timing error" in out and f"published {200 + markers} messages" in out
 
 
 def write_rosbag2_bag(path, version: int):

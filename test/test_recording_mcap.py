@@ -8,6 +8,7 @@ independent readers that must accept our files.
 from __future__ import annotations
 
 import shutil
+import sys
 from pathlib import Path
 
 import pytest
@@ -26,7 +27,13 @@ from ship_sim_ros.recording.reader import (
     read_channels,
     recover_messages,
 )
-from ship_sim_ros.recording.schemas import DELIMITER, find_definition_text, message_definition
+from ship_sim_ros.recording.schemas import (
+    BUILTIN_DEFINITIONS,
+    DELIMITER,
+    find_definition_text,
+    has_header,
+    message_definition,
+)
 from ship_sim_ros.recording.visuals import (
     MARKER_TYPE,
     TF_TYPE,
@@ -48,6 +55,16 @@ ODOMETRY_SECTIONS = [
     "geometry_msgs/TwistWithCovariance", "geometry_msgs/Twist", "geometry_msgs/Vector3", "std_msgs/Header",
     "builtin_interfaces/Time",
 ]
+
+# tf2_msgs/msg/TFMessage.msg as ros2/geometry2 publishes it (the package has no Python wheel), and a TFMessage
+# serialized by ROS 2 (Fast CDR): the example of Foxglove's CDR library (foxglove/cdr, src/CdrReader.test.ts):
+# stamp 1490149580 s 117017840 ns, base_link -> radar, translation (3.835, 0, 0), identity rotation.
+PUBLISHED_TF_MESSAGE_MSG = "geometry_msgs/TransformStamped[] transforms\n"
+FOXGLOVE_TF_MESSAGE_CDR = bytes.fromhex(
+    "0001000001000000cce0d158f08cf9060a000000626173655f6c696e6b000000060000007261646172000000ae47e17a14ae0e40"
+    "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000f03f")
+TF_SECTIONS = ["geometry_msgs/TransformStamped", "geometry_msgs/Transform", "geometry_msgs/Quaternion",
+               "geometry_msgs/Vector3", "std_msgs/Header", "builtin_interfaces/Time"]
 
 # yaml-cpp's dump of one default publisher offer as rosbag2 (Jazzy) stores it.
 ROSBAG2_QOS_TEXT = """\
@@ -121,6 +138,37 @@ def test_composed_schemas_match_official_definitions(type_name):
         assert definition == JAZZY.fielddefs[name], name
 
 
+def installed_msg_text(package: str, name: str) -> str:
+    """The .msg file an installed package puts in its ament share folder (found through the ament index)."""
+    import os
+
+    from ament_index_python.packages import get_package_share_directory
+
+    previous = os.environ.get("AMENT_PREFIX_PATH")
+    os.environ["AMENT_PREFIX_PATH"] = sys.prefix  # the ROS wheels install their share folders under sys.prefix
+    try:
+        share = Path(get_package_share_directory(package))
+    finally:
+        if previous is None:
+            del os.environ["AMENT_PREFIX_PATH"]
+        else:
+            os.environ["AMENT_PREFIX_PATH"] = previous
+    return (share / "msg" / f"{name}.msg").read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize("type_name", [MARKER_TYPE, "visualization_msgs/msg/MarkerArray"])
+def test_marker_schemas_are_the_installed_visualization_msgs_definitions(type_name):
+    """The Marker schema is composed from the ros-visualization-msgs wheel's .msg files, none from our own text."""
+    assert not any(key.split("/")[0] in ("visualization_msgs", "sensor_msgs") for key in BUILTIN_DEFINITIONS)
+    name = type_name.rsplit("/", 1)[1]
+    root, sections = split_schema(message_definition(type_name))
+    assert root == installed_msg_text("visualization_msgs", name)
+    assert sections, type_name
+    for section, body in sections:
+        package, dependency = section.split("/")
+        assert body == installed_msg_text(package, dependency), section
+
+
 def test_marker_schema_names_every_dependency_once():
     root, sections = split_schema(message_definition(MARKER_TYPE))
     names = [name for name, _ in sections]
@@ -163,6 +211,48 @@ def test_offered_qos_from_rclpy_profile_and_version_9_words():
         parse_offered_qos("- history: 1")
 
 
+def test_tf_message_schema_is_the_published_definition():
+    """The hand-kept TFMessage text is tf2_msgs' published one, with the installed dependencies in rosbag2's order,
+    and lists exactly the fields of the published type (rosbags' Jazzy type store, generated from the .msg files)."""
+    assert find_definition_text("tf2_msgs", "TFMessage") == PUBLISHED_TF_MESSAGE_MSG
+    root, sections = split_schema(message_definition(TF_TYPE))
+    assert root == PUBLISHED_TF_MESSAGE_MSG
+    assert [name for name, _ in sections] == TF_SECTIONS
+    for name, body in sections:
+        package, type_name = name.split("/")
+        assert body == installed_msg_text(package, type_name), name
+    parsed = get_types_from_msg(message_definition(TF_TYPE), TF_TYPE)
+    assert set(parsed) == {TF_TYPE, *(f"{n.split('/')[0]}/msg/{n.split('/')[1]}" for n in TF_SECTIONS)}
+    for name, definition in parsed.items():
+        assert definition == JAZZY.fielddefs[name], name
+
+
+def test_tf_message_cdr_is_ros2s_and_decodes_by_its_schema_text():
+    """Our CDR of a TFMessage is byte for byte the published ROS 2 example, and a generic CDR reader that knows
+    nothing but our schema text (rosbags, empty type store) decodes it."""
+    stamp = 1490149580 * 1_000_000_000 + 117017840
+    data = tf_message(stamp, "base_link", "radar", (3.835, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
+    assert data == FOXGLOVE_TF_MESSAGE_CDR
+    store = get_typestore(Stores.EMPTY)
+    store.register(get_types_from_msg(message_definition(TF_TYPE), TF_TYPE))
+    moved = tf_message(7_000_000_250, "odom", "base_link", (1.0, -2.0, 3.5), (0.1, 0.2, 0.3, 0.9))
+    message = store.deserialize_cdr(moved, TF_TYPE)
+    (transform,) = message.transforms
+    assert (transform.header.stamp.sec, transform.header.stamp.nanosec) == (7, 250)
+    assert (transform.header.frame_id, transform.child_frame_id) == ("odom", "base_link")
+    t, r = transform.transform.translation, transform.transform.rotation
+    assert (t.x, t.y, t.z, r.x, r.y, r.z, r.w) == (1.0, -2.0, 3.5, 0.1, 0.2, 0.3, 0.9)
+    assert store.serialize_cdr(message, TF_TYPE) == moved
+
+
+@pytest.mark.parametrize(("type_name", "stamped"), [
+    ("nav_msgs/msg/Odometry", True), ("geometry_msgs/msg/PoseStamped", True), ("geometry_msgs/msg/WrenchStamped", True),
+    (MARKER_TYPE, True), ("std_msgs/msg/Float64", False), ("rosgraph_msgs/msg/Clock", False), (TF_TYPE, False),
+    ("std_msgs/msg/Header", False)])
+def test_has_header_reads_the_first_field(type_name, stamped):
+    assert has_header(type_name) is stamped
+
+
 # -- CDR of the composed messages -------------------------------------------------------------------------------
 def test_tf_message_deserializes_with_rosbags_and_rclpy():
     from geometry_msgs.msg import TransformStamped
@@ -184,10 +274,18 @@ def test_tf_message_deserializes_with_rosbags_and_rclpy():
 
 
 def test_hull_marker_deserializes_and_outlines_the_hull():
+    from rclpy.serialization import deserialize_message
+    from visualization_msgs.msg import Marker
+
     outline = HullOutline.from_ship_file(CONFIG / "ships" / "sspa2733_roro.yaml")
     data = hull_marker(42, "base_link", outline, line_width_m=0.5)
     marker = JAZZY.deserialize_cdr(data, MARKER_TYPE)
-    assert JAZZY.serialize_cdr(marker, MARKER_TYPE) == data
+    # The same layout as rosbags' encoder (Fast CDR, behind rclpy, leaves the alignment padding uninitialised, so
+    # the bytes may differ there: compared by length and content).
+    assert len(JAZZY.serialize_cdr(marker, MARKER_TYPE)) == len(data)
+    installed = deserialize_message(data, Marker)  # the visualization_msgs package's own type
+    assert (installed.type, installed.action) == (Marker.LINE_LIST, Marker.ADD)
+    assert installed.header.stamp.nanosec == 42 and len(installed.points) == len(marker.points)
     assert (marker.header.frame_id, marker.type, marker.action, marker.frame_locked) == ("base_link", 5, 0, True)
     assert marker.scale.x == 0.5 and len(marker.points) == len(marker.colors) and len(marker.points) % 2 == 0
     xs = [p.x for p in marker.points]

@@ -6,9 +6,9 @@ primitive is aligned to its own size (8 for float64/int64) counted from the end 
 a string is a uint32 length that counts the terminating NUL, its bytes, then the NUL; a sequence is a uint32
 element count followed by the elements. No padding is added after the last field.
 
-The recorder uses this to write tf2_msgs/msg/TFMessage and visualization_msgs/msg/Marker, whose Python
-packages are not installed here, and to read the pose out of the nav_msgs/msg/Odometry and
-geometry_msgs/msg/PoseStamped messages it records, without deserializing them through rclpy.
+The recorder uses this to write tf2_msgs/msg/TFMessage, whose package has no Python wheel (every other message it
+composes is serialized by rclpy), and to read the header stamps, the clock and the pose out of the messages it
+records, without deserializing them through rclpy.
 """
 
 from __future__ import annotations

@@ -7,9 +7,13 @@ dependency's own text. A dependency is the first word of a line that is not a pr
 array suffix removed, and prefixed by the package of the message that names it when it has no package. The
 MCAP ROS 2 profile (mcap.dev/spec/registry, "ros2msg") and Foxglove read exactly this text.
 
-Definitions are looked up in the ament share folders (``AMENT_PREFIX_PATH``, then ``sys.prefix``, where the ROS
-Python wheels install theirs). tf2_msgs, visualization_msgs and sensor_msgs cannot be installed here, so the
-official texts of the few types the recorder writes itself are kept in :data:`BUILTIN_DEFINITIONS`.
+Definitions are the installed packages' .msg files, found through the ament index (``AMENT_PREFIX_PATH``) or in
+the share folders of ``AMENT_PREFIX_PATH`` and ``sys.prefix``, where the ROS Python wheels install theirs
+(visualization_msgs/msg/Marker comes from the ros-visualization-msgs wheel, for instance). Only tf2_msgs has no
+wheel: the official text of tf2_msgs/msg/TFMessage is kept in :data:`BUILTIN_DEFINITIONS`, used when no
+TFMessage.msg is installed.
+
+:func:`has_header` tells whether a type starts with a ``std_msgs/Header`` (the recorder's ``log_time: header``).
 """
 
 from __future__ import annotations
@@ -24,6 +28,7 @@ __all__ = [
     "BUILTIN_DEFINITIONS",
     "MessageDefinitionNotFound",
     "find_definition_text",
+    "has_header",
     "message_definition",
     "msg_dependencies",
     "normalize_type_name",
@@ -39,152 +44,11 @@ PRIMITIVE_TYPES = frozenset(
 _FIELD_TYPE = re.compile(r"(?:^|\n)\s*([a-zA-Z0-9_/]+)(?:\[[^\]]*\])?\s+")
 _TYPE_NAME = re.compile(r"^([a-zA-Z][a-zA-Z0-9_]*)/(?:(msg|srv)/)?([a-zA-Z][a-zA-Z0-9_]*)$")
 
-# Official .msg texts (ros2/common_interfaces and ros2/geometry2, Jazzy) of the types the recorder writes
-# but whose packages are not installable here.
+# The one type the recorder writes whose package has no Python wheel: tf2_msgs (ros2/geometry2), with the text of
+# tf2_msgs/msg/TFMessage.msg. Its dependencies (geometry_msgs, std_msgs, builtin_interfaces) come from the
+# installed packages like every other type's.
 BUILTIN_DEFINITIONS: dict[str, str] = {
     "tf2_msgs/TFMessage": "geometry_msgs/TransformStamped[] transforms\n",
-    "visualization_msgs/Marker": """\
-# See:
-#  - http://www.ros.org/wiki/rviz/DisplayTypes/Marker
-#  - http://www.ros.org/wiki/rviz/Tutorials/Markers%3A%20Basic%20Shapes
-#
-# for more information on using this message with rviz.
-
-int32 ARROW=0
-int32 CUBE=1
-int32 SPHERE=2
-int32 CYLINDER=3
-int32 LINE_STRIP=4
-int32 LINE_LIST=5
-int32 CUBE_LIST=6
-int32 SPHERE_LIST=7
-int32 POINTS=8
-int32 TEXT_VIEW_FACING=9
-int32 MESH_RESOURCE=10
-int32 TRIANGLE_LIST=11
-int32 ARROW_STRIP=12 # Currently unimplemented
-
-int32 ADD=0
-int32 MODIFY=0
-int32 DELETE=2
-int32 DELETEALL=3
-
-# Header for timestamp and frame id.
-std_msgs/Header header
-# Namespace in which to place the object.
-# Used in conjunction with id to create a unique name for the object.
-string ns
-# Object ID used in conjunction with the namespace for manipulating and deleting the object later.
-int32 id
-# Type of object.
-int32 type
-# Action to take; one of:
-#  - 0 add/modify an object
-#  - 1 (deprecated)
-#  - 2 deletes an object (with the given ns and id)
-#  - 3 deletes all objects (or those with the given ns if any)
-int32 action
-# Pose of the object with respect the frame_id specified in the header.
-geometry_msgs/Pose pose
-# Scale of the object; 1,1,1 means default (usually 1 meter square).
-geometry_msgs/Vector3 scale
-# Color of the object; in the range: [0.0-1.0]
-std_msgs/ColorRGBA color
-# How long the object should last before being automatically deleted.
-# 0 indicates forever.
-builtin_interfaces/Duration lifetime
-# If this marker should be frame-locked, i.e. retransformed into its frame every timestep.
-bool frame_locked
-
-# Only used if the type specified has some use for them (eg. POINTS, LINE_STRIP, ARROW_STRIP, etc.)
-geometry_msgs/Point[] points
-# Only used if the type specified has some use for them (eg. POINTS, LINE_STRIP, etc.)
-# The number of colors provided must either be 0 or equal to the number of points provided.
-# NOTE: alpha is not yet used
-std_msgs/ColorRGBA[] colors
-
-# Texture resource is a special URI that can either reference a texture file in
-# a format acceptable to (resource retriever)[https://index.ros.org/p/resource_retriever/]
-# or an embedded texture via a string matching the format:
-#   "embedded://texture_name"
-string texture_resource
-# An image to be loaded into the rendering engine as the texture for this marker.
-# This will be used iff texture_resource is set to embedded.
-sensor_msgs/CompressedImage texture
-# Location of each vertex within the texture; in the range: [0.0-1.0]
-UVCoordinate[] uv_coordinates
-
-# Only used for text markers
-string text
-
-# Only used for MESH_RESOURCE markers.
-# Similar to texture_resource, mesh_resource uses resource retriever to load a mesh.
-# Optionally, a mesh file can be sent in-message via the mesh_file field. If doing so,
-# use the following format for mesh_resource:
-#   "embedded://mesh_name"
-string mesh_resource
-MeshFile mesh_file
-bool mesh_use_embedded_materials
-""",
-    "visualization_msgs/MeshFile": """\
-# Used to send raw mesh files.
-
-# The filename is used for both debug purposes and to provide a file extension
-# for whatever parser is used.
-string filename
-
-# This stores the raw text of the mesh file.
-uint8[] data
-""",
-    "visualization_msgs/UVCoordinate": """\
-# Location of the pixel as a ratio of the width of a 2D texture.
-# Values should be in range: [0.0-1.0].
-float32 u
-float32 v
-""",
-    "sensor_msgs/CompressedImage": """\
-# This message contains a compressed image.
-
-std_msgs/Header header # Header timestamp should be acquisition time of image
-                             # Header frame_id should be optical frame of camera
-                             # origin of frame should be optical center of cameara
-                             # +x should point to the right in the image
-                             # +y should point down in the image
-                             # +z should point into to plane of the image
-
-string format                # Specifies the format of the data
-                             # Acceptable values differ by the image transport used:
-                             # - compressed_image_transport:
-                             #     ORIG_PIXFMT; CODEC compressed [COMPRESSED_PIXFMT]
-                             #   where:
-                             #   - ORIG_PIXFMT is pixel format of the raw image, i.e.
-                             #     the content of sensor_msgs/Image/encoding with
-                             #     values from include/sensor_msgs/image_encodings.h
-                             #   - CODEC is one of [jpeg, png, tiff]
-                             #   - COMPRESSED_PIXFMT is only appended for color images
-                             #     and is the pixel format used by the compression
-                             #     algorithm. Valid values for jpeg encoding are:
-                             #     [bgr8, rgb8]. Valid values for png encoding are:
-                             #     [bgr8, rgb8, bgr16, rgb16].
-                             #   If the field is empty or does not correspond to the
-                             #   above pattern, the image is treated as bgr8 or mono8
-                             #   jpeg image (depending on the number of channels).
-                             # - compressed_depth_image_transport:
-                             #     ORIG_PIXFMT; compressedDepth CODEC
-                             #   where:
-                             #   - ORIG_PIXFMT is pixel format of the raw image, i.e.
-                             #     the content of sensor_msgs/Image/encoding with
-                             #     values from include/sensor_msgs/image_encodings.h
-                             #     It is usually one of [16UC1, 32FC1].
-                             #   - CODEC is one of [png, rvl]
-                             #   If the field is empty or does not correspond to the
-                             #   above pattern, the image is treated as png image.
-                             # - Other image transports can store whatever values they
-                             #   need for successful decoding of the image. Refer to
-                             #   documentation of the other transports for details.
-
-uint8[] data                 # Compressed image buffer
-""",
 }
 
 
@@ -260,3 +124,31 @@ def message_definition(type_name: str) -> str:
         return "".join(parts)
 
     return append(package, name, 50)
+
+
+def _first_field(text: str) -> tuple[str, str] | None:
+    """(type, name) of the first field of a .msg text, skipping comments, blank lines and constants."""
+    for line in text.splitlines():
+        words = line.split("#", 1)[0].split()
+        if len(words) < 2:
+            continue
+        if "=" in "".join(words[1:]):  # a constant: TYPE NAME=VALUE
+            continue
+        return words[0], words[1]
+    return None
+
+
+@cache
+def has_header(type_name: str) -> bool:
+    """Whether the first field of ``pkg/msg/Type`` is a std_msgs/Header, so its CDR starts with the header stamp.
+
+    MessageDefinitionNotFound if the type's definition cannot be found.
+    """
+    package, name = normalize_type_name(type_name)
+    first = _first_field(find_definition_text(package, name))
+    if first is None:
+        return False
+    field_type = first[0]
+    if package == "std_msgs" and field_type == "Header":
+        return True
+    return field_type in ("std_msgs/Header", "std_msgs/msg/Header")

@@ -4,12 +4,14 @@
   (odom→base_link by default), the frame tree Foxglove and RViz follow (REP 105).
 - :func:`hull_marker` serializes a visualization_msgs/msg/Marker of type LINE_LIST: the hull's outline in
   base_link (deck edge, keel, stations joining them, and the waterline in another colour). Frames are those of
-  docs/conventions.md: base_link at G, x forward, y to port, z up.
+  docs/conventions.md: base_link at G, x forward, y to port, z up. The Marker is the installed
+  visualization_msgs package's (the ros-visualization-msgs wheel), serialized by rclpy.
 - :func:`pose_from_odometry` and :func:`pose_from_pose_stamped` read the pose out of the serialized
   nav_msgs/msg/Odometry and geometry_msgs/msg/PoseStamped messages the simulator publishes.
 
-Field orders follow the Jazzy .msg definitions in :mod:`ship_sim_ros.recording.schemas`; the encoding is the
-CDR of :mod:`ship_sim_ros.recording.cdr`.
+tf2_msgs has no wheel, so the TFMessage is encoded by hand, in the field order of its definition
+(:data:`ship_sim_ros.recording.schemas.BUILTIN_DEFINITIONS`), with the CDR of :mod:`ship_sim_ros.recording.cdr`;
+the pose readers use that CDR reader too, to avoid deserializing whole messages.
 """
 
 from __future__ import annotations
@@ -35,8 +37,6 @@ __all__ = [
 
 TF_TYPE = "tf2_msgs/msg/TFMessage"
 MARKER_TYPE = "visualization_msgs/msg/Marker"
-MARKER_LINE_LIST = 5
-MARKER_ADD = 0
 
 Color = tuple[float, float, float, float]
 HULL_COLOR: Color = (0.85, 0.85, 0.80, 1.0)
@@ -142,26 +142,24 @@ class HullOutline:
 
 def hull_marker(stamp_ns: int, frame_id: str, outline: HullOutline, line_width_m: float = 0.3,
                 namespace: str = "hull", marker_id: int = 0) -> bytes:
-    """A serialized visualization_msgs/msg/Marker (LINE_LIST, frame-locked, no lifetime) of the hull."""
+    """A serialized visualization_msgs/msg/Marker (LINE_LIST, frame-locked, no lifetime) of the hull.
+
+    The message is the installed visualization_msgs package's, serialized by rclpy (ImportError if the package
+    is not installed).
+    """
+    from builtin_interfaces.msg import Time
+    from geometry_msgs.msg import Point
+    from rclpy.serialization import serialize_message
+    from std_msgs.msg import ColorRGBA
+    from visualization_msgs.msg import Marker
+
     points, colors = outline.line_list()
-    writer = CdrWriter().header(stamp_ns, frame_id).string(namespace)
-    writer.int32(marker_id).int32(MARKER_LINE_LIST).int32(MARKER_ADD)
-    writer.vector3((0.0, 0.0, 0.0)).quaternion((0.0, 0.0, 0.0, 1.0))  # pose
-    writer.vector3((line_width_m, 0.0, 0.0))  # scale: x is the line width
-    writer.float32(*HULL_COLOR)
-    writer.int32(0).uint32(0)  # lifetime 0: forever
-    writer.boolean(True)  # frame_locked
-    writer.sequence_length(len(points))
-    for point in points:
-        writer.vector3(point)
-    writer.sequence_length(len(colors))
-    for color in colors:
-        writer.float32(*color)
-    writer.string("")  # texture_resource
-    writer.header(0, "").string("").byte_sequence(b"")  # texture: sensor_msgs/CompressedImage
-    writer.sequence_length(0)  # uv_coordinates
-    writer.string("")  # text
-    writer.string("")  # mesh_resource
-    writer.string("").byte_sequence(b"")  # mesh_file: filename, data
-    writer.boolean(False)  # mesh_use_embedded_materials
-    return writer.to_bytes()
+    seconds, nanoseconds = divmod(int(stamp_ns), 1_000_000_000)
+    marker = Marker(ns=namespace, id=marker_id, type=Marker.LINE_LIST, action=Marker.ADD, frame_locked=True)
+    marker.header.stamp, marker.header.frame_id = Time(sec=seconds, nanosec=nanoseconds), frame_id
+    marker.pose.orientation.w = 1.0
+    marker.scale.x = float(line_width_m)  # LINE_LIST: x is the line width
+    marker.color = ColorRGBA(r=HULL_COLOR[0], g=HULL_COLOR[1], b=HULL_COLOR[2], a=HULL_COLOR[3])
+    marker.points = [Point(x=float(x), y=float(y), z=float(z)) for x, y, z in points]
+    marker.colors = [ColorRGBA(r=r, g=g, b=b, a=a) for r, g, b, a in colors]
+    return serialize_message(marker)
