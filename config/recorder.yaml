@@ -3,7 +3,7 @@
 /**:
   ros__parameters:
     output: ""                     # bag folder to create; "" = ship_sim_<date>-<time> in the working folder
-    topics: []                     # topics to record (relative: in the node's namespace); [] = all in it
+    topics: []                     # topics to record (relative: in the node's namespace); [] = all in it + /clock
     exclude_topics: []             # never recorded (besides /rosout and /parameter_events)
     discovery_period_s: 0.2        # how often to look for new topics [s]
     flush_period_s: 1.0            # close the open chunk and flush: a kill -9 loses at most this much [s]
@@ -14,6 +14,8 @@
     fsync: false                   # also fsync at each flush (survives power loss, slower)
     qos_depth: 0                   # history depth of the subscriptions; 0 = keep all (no loss in bursts)
     drain_timeout_s: 5.0           # at SIGINT/SIGTERM, keep taking queued messages this long at most [s]
+    log_time: receive              # MCAP log time: receive (when taken) or header (the header stamp; the latest
+                                   # /clock for messages without a header: a simulation's log in sim time)
     tf:
       enabled: true                # write /tf (tf2_msgs/msg/TFMessage) composed from the recorded pose
       source_topics: ["odom", "pose"]   # nav_msgs/Odometry or geometry_msgs/PoseStamped; first recorded wins

@@ -189,6 +189,7 @@ def test_bad_parameters_exit_with_one_line(tmp_path):
         "output": ["-p", f"output:={tmp_path / 'taken'}"],
         "hull.ship_file": ["-p", "hull.ship_file:=no_such_ship.yaml"],
         "max_file_size_bytes": ["-p", "max_file_size_bytes:=100"],
+        "log_time": ["-p", "log_time:=publish"],
     }
     output = {name: [] if name == "output" else ["-p", f"output:={tmp_path / name}"] for name in cases}
     domain = reserve_domain_id()
@@ -232,3 +233,65 @@ def test_use_sim_time_stamps_messages_with_the_ros_clock(tmp_path):
     times = [m.log_time_ns for m in recover_messages(bag_files(bag)[0])]
     assert len(times) == 20 and times == sorted(times), (out, err)
     assert all(1_000_000_000_000 <= t <= last_tick for t in times), (times[0], last_tick)
+
+
+def test_log_time_header_logs_header_stamps_and_the_latest_clock(tmp_path):
+    """log_time header: a stamped message at its header stamp, the others at the latest /clock published before
+    them, /clock at its own time, /tf at the pose's stamp; /clock subscribed at start-up and recorded though
+    ``topics`` does not list it. Before the first clock, a message without a header gets its receive time."""
+    import time
+
+    from geometry_msgs.msg import PoseStamped
+    from rosgraph_msgs.msg import Clock
+    from std_msgs.msg import Float64
+
+    domain, bag, count = reserve_domain_id(), tmp_path / "sim", 300
+    with probe_node(domain) as node:
+        recorder = start_node("recorder", ["-p", f"output:={bag}", "-p", "topics:=[/probe/value, /probe/pose]",
+                                           "-p", "tf.source_topics:=[/probe/pose]", "-p", "log_time:=header",
+                                           "-p", "marker.enabled:=false"], domain)
+        # The clock is subscribed at start-up, before any publisher of it exists (so that a publisher waiting for
+        # its subscribers cannot start before the recorder takes its clock).
+        wait_for(lambda: node.count_subscribers("/clock") >= 1, 20, "the recorder's early /clock subscription",
+                 recorder)
+        clock = node.create_publisher(Clock, "/clock", reliable())
+        value = node.create_publisher(Float64, "/probe/value", reliable())
+        pose = node.create_publisher(PoseStamped, "/probe/pose", reliable())
+        wait_for(lambda: clock.get_subscription_count() and value.get_subscription_count()
+                 and pose.get_subscription_count(), 20, "the recorder to subscribe", recorder)
+        before_ns = time.time_ns()
+        value.publish(Float64(data=-1.0))  # before any clock
+        after_ns = time.time_ns()
+        # Published as fast as possible: the recorder takes its queues in batches, topic by topic, so a message is
+        # often taken after several later clock ticks. Sim time runs from 1000 s, 10 ms a tick; the poses carry
+        # stamps of their own, 5 s ahead of the clock.
+        for i in range(count):
+            tick = Clock()
+            tick.clock.sec, tick.clock.nanosec = divmod(1_000_000_000_000 + 10_000_000 * i, 1_000_000_000)
+            clock.publish(tick)
+            value.publish(Float64(data=float(i)))
+            stamped = PoseStamped()
+            stamped.header.stamp.sec, stamped.header.stamp.nanosec = divmod(1_005_000_000_000 + 10_000_000 * i,
+                                                                            1_000_000_000)
+            stamped.header.frame_id = "odom"
+            pose.publish(stamped)
+        all_acked(clock, value, pose)
+        recorder.send_signal(signal.SIGINT)
+        status, out, err = finish(recorder)
+    assert status == 0, err
+    logged: dict[str, list[tuple[int, object]]] = {}
+    for message in recover_messages(bag_files(bag)[0]):
+        decoded = JAZZY.deserialize_cdr(message.data, message.channel.type_name)
+        logged.setdefault(message.topic, []).append((message.log_time_ns, decoded))
+    assert {topic: len(items) for topic, items in logged.items()} == {
+        "/clock": count, "/probe/value": count + 1, "/probe/pose": count, "/tf": count}, out
+    clock_ns = [1_000_000_000_000 + 10_000_000 * i for i in range(count)]
+    assert [t for t, _ in logged["/clock"]] == [m.clock.sec * 1_000_000_000 + m.clock.nanosec
+                                                for _, m in logged["/clock"]] == clock_ns
+    (first_time, first), *values = logged["/probe/value"]
+    assert first.data == -1.0 and before_ns <= first_time <= after_ns + 5_000_000_000
+    assert [m.data for _, m in values] == [float(i) for i in range(count)]
+    assert [t for t, _ in values] == clock_ns  # message i: published after tick i, before tick i + 1
+    stamps = [m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec for _, m in logged["/probe/pose"]]
+    assert [t for t, _ in logged["/probe/pose"]] == stamps == [c + 5_000_000_000 for c in clock_ns]
+    assert [t for t, _ in logged["/tf"]] == stamps

@@ -7,24 +7,38 @@ Usage (defaults in config/recorder.yaml)::
 What it does:
 
 - Records the topics listed in ``topics`` (relative names resolve in the node's namespace) or, when the list
-  is empty, every topic in its namespace found by discovery, repeated every ``discovery_period_s`` so topics
-  that appear later are recorded too (``/rosout``, ``/parameter_events`` and ``exclude_topics`` are skipped). A
-  topic is subscribed once it has a publisher; the request QoS adapts to the publishers' offers as rosbag2
-  does (reliable if all are reliable, transient local if all are), keeping all messages (``qos_depth`` 0: a
-  reliable publisher then waits for the recorder rather than losing messages) or the last ``qos_depth``.
+  is empty, every topic in its namespace and ``/clock`` (rosgraph_msgs/msg/Clock, absolute), found by
+  discovery, repeated every ``discovery_period_s`` so topics that appear later are recorded too (``/rosout``,
+  ``/parameter_events`` and ``exclude_topics`` are skipped). A topic is subscribed once it has a publisher; the
+  request QoS adapts to the publishers' offers as rosbag2 does (reliable if all are reliable, transient local if
+  all are), keeping all messages (``qos_depth`` 0: a reliable publisher then waits for the recorder rather than
+  losing messages) or the last ``qos_depth``.
 - Writes the bag folder ``output`` (:mod:`ship_sim_ros.recording.writer`): MCAP with the ``ros2`` profile,
   ``ros2msg`` schemas with their full dependency text, ``cdr`` messages as received (raw subscriptions),
   rosbag2's ``offered_qos_profiles`` channel metadata, zstd chunks with message indexes and statistics.
-  Log time is when the message is taken (system time; the ROS clock with ``use_sim_time``), publish time
-  the sender's DDS source timestamp.
+  Publish time is the sender's DDS source timestamp; the log time is what ``log_time`` says:
+
+  - ``receive`` (default): when the message is taken (system time; the ROS clock with ``use_sim_time``).
+  - ``header``: the message's header stamp, for a type whose first field is a std_msgs/Header; for the others
+    the latest ``/clock`` published before the message (by their DDS source timestamps, so that neither a
+    backlog nor the order in which the recorder takes its queues changes it); a /clock message's own log time
+    is its clock. A simulation's log then runs on sim time, and Foxglove's timeline, its 3D panel (/tf) and its
+    plots agree. A message without a header published before the first clock gets its receive time. In this
+    mode /clock is recorded even when ``topics`` does not list it (unless ``exclude_topics`` does), and it is
+    subscribed at start-up, reliable and volatile, before any other topic: a publisher that waits for its
+    subscribers (the simulator's ``wait_for_subscribers``) then cannot start before the recorder takes its
+    clock (discovery reports a participant's subscriptions in the order they were made). A best-effort /clock
+    publisher, once discovered, gets a best-effort subscription.
 - Closes the open chunk every ``flush_period_s``: after a SIGKILL, everything up to the last flush can be
   read back (:func:`ship_sim_ros.recording.reader.recover_messages`).
 - Starts a new file past ``max_file_size_bytes`` or ``max_file_duration_s`` (0: never).
 - Composes ``/tf`` (tf2_msgs/msg/TFMessage, ``tf.parent_frame``→``tf.child_frame``) from each message of the
   first recorded topic of ``tf.source_topics`` (nav_msgs/msg/Odometry or geometry_msgs/msg/PoseStamped), and,
   with it, a hull outline marker (visualization_msgs/msg/Marker on ``marker.topic``, frame ``tf.child_frame``)
-  every ``marker.period_s``, from ``hull.ship_file`` or the ``hull.*`` dimensions. Both carry the pose
-  message's header stamp; a live /tf or marker topic is then not recorded.
+  every ``marker.period_s`` of log time, from ``hull.ship_file`` or the ``hull.*`` dimensions. Both carry the
+  pose message's header stamp and its log time; a live /tf or marker topic is then not recorded. The marker is
+  the installed visualization_msgs package's message, serialized by rclpy (without the package: no marker, and
+  a warning); /tf is encoded by hand (tf2_msgs has no Python wheel).
 - On SIGINT or SIGTERM, takes the messages still queued, finishes the file (summary, footer, metadata.yaml)
   and prints the statistics: messages and bytes per topic, files, duration. Exit status 0; a bad parameter
   prints one line and exits with status 2.
@@ -32,7 +46,9 @@ What it does:
 
 from __future__ import annotations
 
+import bisect
 import importlib
+import struct
 import sys
 import time
 from collections.abc import Sequence
@@ -42,8 +58,9 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
+from ..recording.cdr import CdrReader
 from ..recording.qos import OfferedQos, format_offered_qos
-from ..recording.schemas import MessageDefinitionNotFound, message_definition
+from ..recording.schemas import MessageDefinitionNotFound, has_header, message_definition
 from ..recording.visuals import (
     MARKER_TYPE,
     TF_TYPE,
@@ -61,6 +78,11 @@ __all__ = ["PARAMETERS", "Recorder", "main"]
 
 PROGRAM = "recorder"
 ALWAYS_EXCLUDED = ("/rosout", "/parameter_events")
+CLOCK_TOPIC = "/clock"
+CLOCK_TYPE = "rosgraph_msgs/msg/Clock"
+LOG_TIMES = ("receive", "header")
+CLOCK_HISTORY = 1 << 16
+"""log_time header: at least this many of the latest clock messages are kept to time the messages without a header."""
 POSE_READERS = {"nav_msgs/msg/Odometry": pose_from_odometry, "geometry_msgs/msg/PoseStamped": pose_from_pose_stamped}
 
 PARAMETERS = (
@@ -80,6 +102,8 @@ PARAMETERS = (
           minimum=0),
     Param("drain_timeout_s", "float", 5.0, "at shutdown, how long at most to keep taking queued messages [s]",
           minimum=0.0),
+    Param("log_time", "str", "receive", "MCAP log time: receive (when taken) or header (the header stamp; the "
+          "latest /clock for messages without a header)", choices=LOG_TIMES),
     Param("tf.enabled", "bool", True, "write /tf composed from the recorded pose"),
     Param("tf.source_topics", "str_list", ["odom", "pose"], "pose topics for /tf, first recorded one wins"),
     Param("tf.parent_frame", "str", "odom", "parent frame of the composed transform"),
@@ -100,10 +124,13 @@ PARAMETERS = (
 
 @dataclass
 class Subscribed:
-    """A recorded topic: its type and the subscription (None for topics the recorder composes itself)."""
+    """A recorded topic: its type, the subscription, whether its messages start with a std_msgs/Header, and
+    whether the subscription is reliable."""
 
     type_name: str
     subscription: Any = None
+    stamped: bool = False
+    reliable: bool = True
 
 
 def _resolve_ship_file(value: str) -> Path:
@@ -137,6 +164,11 @@ def hull_outline_from(settings: dict[str, Any]) -> HullOutline:
                                         settings["hull.kg_m"], settings["hull.lcg_m"])
 
 
+def _sent_ns(info: dict, default: int) -> int:
+    """When a message was published: its DDS source timestamp, else its reception time, else ``default``."""
+    return info.get("source_timestamp") or info.get("received_timestamp") or default
+
+
 def import_message_type(type_name: str) -> Any:
     """The Python class of ``pkg/msg/Type``; ImportError if its package is not installed."""
     package, kind, name = type_name.split("/")
@@ -161,7 +193,16 @@ class Recorder:
         self.excluded = set(ALWAYS_EXCLUDED) | {self._resolve(t, "exclude_topics") for t in settings["exclude_topics"]}
         self.tf_sources = [self._resolve(t, "tf.source_topics") for t in settings["tf.source_topics"]]
         self.marker_topic = self._resolve(settings["marker.topic"], "marker.topic")
+        self.clock_topic = node.resolve_topic_name(CLOCK_TOPIC)  # /clock, or where -r /clock:=... puts it
+        self.header_times = settings["log_time"] == "header"
         self.outline = hull_outline_from(settings) if settings["marker.enabled"] else None
+        if self.outline is not None:
+            try:
+                import_message_type(MARKER_TYPE)
+                message_definition(MARKER_TYPE)
+            except (ImportError, MessageDefinitionNotFound) as error:
+                self.log.warning(f"no hull marker: {MARKER_TYPE} is not installed ({error})")
+                self.outline = None
         if 0 < settings["max_file_size_bytes"] < 65536:
             raise ParameterError(f"parameter 'max_file_size_bytes': expected 0 or at least 65536, got "
                                  f"{settings['max_file_size_bytes']}")
@@ -179,11 +220,17 @@ class Recorder:
         self.tf_reader = None
         self.last_pose: StampedPose | None = None
         self.last_marker_ns: int | None = None
+        # log_time header: the clock messages taken, as (publication time, clock) in publication order
+        self.clock_sent_ns: list[int] = []
+        self.clock_ns: list[int] = []
+        self.clock_trimmed = False
         self.received = 0
         self.started = time.monotonic()
         self.sim_time = bool(node.get_parameter("use_sim_time").value)
         # Discovery and flushing run on the steady clock: with use_sim_time the ROS clock may stand still.
         steady = Clock(clock_type=ClockType.STEADY_TIME)
+        if self.header_times and self.clock_topic not in self.excluded:
+            self._subscribe_clock(reliable=True)  # before any other subscription (see the module docstring)
         self.discover()
         node.create_timer(settings["discovery_period_s"], self.discover, clock=steady)
         node.create_timer(settings["flush_period_s"], self.writer.flush, clock=steady)
@@ -201,6 +248,8 @@ class Recorder:
         """Whether a topic found by discovery is to be recorded."""
         if topic in self.excluded or topic in self.recorded:
             return False
+        if topic == self.clock_topic and (self.header_times or not self.explicit_topics):
+            return True
         if self.explicit_topics:
             return topic in self.explicit_topics
         prefix = self.namespace.rstrip("/") + "/"
@@ -209,12 +258,53 @@ class Recorder:
     def discover(self) -> None:
         """Subscribe to every wanted topic that has a publisher and a known type."""
         for topic, types in self.node.get_topic_names_and_types():
+            if topic == self.clock_topic and topic in self.recorded:
+                self._adapt_clock()
+                continue
             if not self.wanted(topic) or topic in self.unrecordable:
                 continue
             publishers = self.node.get_publishers_info_by_topic(topic)
             if not publishers:
                 continue
             self.subscribe(topic, types[0], publishers)
+
+    def _register(self, topic: str, type_name: str, publishers: Sequence[Any]) -> list[OfferedQos]:
+        """Register the topic in the bag with its publishers' offered QoS and type hash; returns the offers."""
+        offers = [OfferedQos.from_rclpy(p.qos_profile) for p in publishers]
+        type_hash = str(publishers[0].topic_type_hash) if publishers else ""
+        self.writer.add_topic(TopicInfo(topic, type_name, format_offered_qos(offers),
+                                        type_hash if type_hash != "INVALID" else ""))
+        return offers
+
+    def _subscribe_clock(self, reliable: bool) -> None:
+        """log_time header: subscribe to the clock before its publisher is known (reliable, volatile), or again."""
+        from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+        from rosgraph_msgs.msg import Clock
+
+        depth = self.settings["qos_depth"]
+        qos = QoSProfile(history=HistoryPolicy.KEEP_LAST if depth else HistoryPolicy.KEEP_ALL, depth=depth or 1000,
+                         reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+                         durability=DurabilityPolicy.VOLATILE)
+        subscription = self.node.create_subscription(Clock, self.clock_topic,
+                                                     partial(self.on_message, self.clock_topic), qos, raw=True)
+        self.recorded[self.clock_topic] = Subscribed(CLOCK_TYPE, subscription, stamped=False, reliable=reliable)
+
+    def _adapt_clock(self) -> None:
+        """Register the early clock subscription's topic once it has publishers; best effort for a best-effort one."""
+        from rclpy.qos import ReliabilityPolicy
+
+        entry = self.recorded[self.clock_topic]
+        publishers = self.node.get_publishers_info_by_topic(self.clock_topic)
+        if not publishers:
+            return
+        if not self.writer.has_topic(self.clock_topic):
+            self._register(self.clock_topic, CLOCK_TYPE, publishers)
+            self.log.info(f"recording {self.clock_topic} ({CLOCK_TYPE})")
+        best_effort = any(p.qos_profile.reliability == ReliabilityPolicy.BEST_EFFORT for p in publishers)
+        if best_effort and entry.reliable:
+            self.log.info(f"{self.clock_topic} has a best-effort publisher: subscribing best effort")
+            self.node.destroy_subscription(entry.subscription)
+            self._subscribe_clock(reliable=False)
 
     def subscribe(self, topic: str, type_name: str, publishers: Sequence[Any]) -> None:
         """Register the topic in the bag and subscribe to its serialized messages."""
@@ -229,14 +319,12 @@ class Recorder:
         try:
             message_type = import_message_type(type_name)
             message_definition(type_name)
+            stamped = has_header(type_name)
         except (ImportError, ValueError, MessageDefinitionNotFound) as error:
             self.log.warning(f"cannot record {topic} ({type_name}): {error}")
             self.unrecordable.add(topic)
             return
-        offers = [OfferedQos.from_rclpy(p.qos_profile) for p in publishers]
-        type_hash = str(publishers[0].topic_type_hash)
-        self.writer.add_topic(TopicInfo(topic, type_name, format_offered_qos(offers),
-                                        type_hash if type_hash != "INVALID" else ""))
+        offers = self._register(topic, type_name, publishers)
         reliable = all(o.reliability == ReliabilityPolicy.RELIABLE for o in offers)
         latched = all(o.durability == DurabilityPolicy.TRANSIENT_LOCAL for o in offers)
         depth = self.settings["qos_depth"]
@@ -245,7 +333,7 @@ class Recorder:
                          durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
         subscription = self.node.create_subscription(message_type, topic, partial(self.on_message, topic), qos,
                                                      raw=True)
-        self.recorded[topic] = Subscribed(type_name, subscription)
+        self.recorded[topic] = Subscribed(type_name, subscription, stamped=stamped, reliable=reliable)
         self.log.info(f"recording {topic} ({type_name})")
         self._choose_tf_source()
 
@@ -265,7 +353,7 @@ class Recorder:
                 return
 
     # -- messages ----------------------------------------------------------------------------------------------
-    def _times(self, info: dict) -> tuple[int, int]:
+    def _receive_times(self, info: dict) -> tuple[int, int]:
         if self.sim_time:
             now = self.node.get_clock().now().nanoseconds
             return now, now
@@ -274,9 +362,56 @@ class Recorder:
         now = time.time_ns()
         return now, info.get("source_timestamp") or now
 
+    def _times(self, topic: str, data: bytes, info: dict) -> tuple[int, int]:
+        """(log time, publish time) of a message, as ``log_time`` says (see the module docstring)."""
+        receive, publish = self._receive_times(info)
+        if not self.header_times:
+            return receive, publish
+        entry = self.recorded.get(topic)
+        if topic == self.clock_topic or (entry is not None and entry.stamped):
+            try:
+                stamp = CdrReader(data).time_ns()  # Clock: its time; a header first: the header's stamp
+            except (ValueError, struct.error) as error:
+                self.log.warning(f"{topic}: no readable stamp ({error}); using the receive time",
+                                 throttle_duration_sec=10.0)
+                return receive, publish
+            if topic == self.clock_topic:
+                self._remember_clock(_sent_ns(info, receive), stamp)
+            return stamp, publish
+        clock = self.clock_at(_sent_ns(info, receive))
+        return (receive if clock is None else clock), publish
+
+    def _remember_clock(self, sent_ns: int, clock_ns: int) -> None:
+        sent, clocks = self.clock_sent_ns, self.clock_ns
+        sent.append(max(sent_ns, sent[-1]) if sent else sent_ns)
+        clocks.append(clock_ns)
+        if len(sent) > 2 * CLOCK_HISTORY:
+            del sent[:CLOCK_HISTORY], clocks[:CLOCK_HISTORY]
+            self.clock_trimmed = True
+
+    def clock_at(self, sent_ns: int) -> int | None:
+        """The latest clock published at or before ``sent_ns`` (a DDS source timestamp); None before the first.
+
+        The clock messages waiting in their subscription are taken first. The publication times decide, not the
+        order in which the recorder takes its subscriptions' queues: with a backlog, a message published at
+        clock t may be taken after the clock ticks that followed it.
+        """
+        self.take_clock()
+        index = bisect.bisect_right(self.clock_sent_ns, sent_ns) - 1
+        if index < 0:  # published before the first clock taken, or before the oldest one kept
+            return self.clock_ns[0] if self.clock_trimmed else None
+        return self.clock_ns[index]
+
+    def take_clock(self) -> int:
+        """Take (and write) the clock messages waiting in the clock subscription; returns how many."""
+        entry = self.recorded.get(self.clock_topic)
+        return 0 if entry is None else self._take(self.clock_topic, entry, 10_000)
+
     def on_message(self, topic: str, data: bytes, info: dict) -> None:
         """Write one received message, and the /tf and marker composed from it."""
-        log_time, publish_time = self._times(info)
+        log_time, publish_time = self._times(topic, data, info)
+        if not self.writer.has_topic(topic):  # the early clock subscription, before discovery registered it
+            self._register(topic, self.recorded[topic].type_name, self.node.get_publishers_info_by_topic(topic))
         self.writer.write(topic, data, log_time, publish_time)
         self.received += 1
         if topic == self.tf_source:
@@ -293,7 +428,8 @@ class Recorder:
                                             self.settings["tf.child_frame"], pose.position, pose.orientation),
                           log_time, log_time)
         period_ns = int(self.settings["marker.period_s"] * 1e9)
-        if self.outline is not None and (self.last_marker_ns is None or log_time - self.last_marker_ns >= period_ns):
+        due = self.last_marker_ns is None or not 0 <= log_time - self.last_marker_ns < period_ns  # time went back
+        if self.outline is not None and due:
             if not self.writer.has_topic(self.marker_topic):
                 marker_qos = OfferedQos(history=1, depth=1)
                 self.writer.add_topic(TopicInfo(self.marker_topic, MARKER_TYPE, format_offered_qos([marker_qos])))
@@ -308,16 +444,22 @@ class Recorder:
         In a burst this skips the executor's wait-set round trip per message, which costs more than writing
         the message; the executor still delivers the first message of each wake-up and runs the timers.
         """
-        taken = 0
+        taken = self.take_clock()  # the clock first: the times of what follows may depend on it
         for topic, entry in list(self.recorded.items()):
-            subscription = entry.subscription
-            for _ in range(limit):
-                with subscription.handle:
-                    result = subscription.handle.take_message(subscription.msg_type, True)
-                if result is None:
-                    break
-                self.on_message(topic, *result)
-                taken += 1
+            if topic != self.clock_topic:
+                taken += self._take(topic, entry, limit)
+        return taken
+
+    def _take(self, topic: str, entry: Subscribed, limit: int) -> int:
+        subscription = entry.subscription
+        taken = 0
+        for _ in range(limit):
+            with subscription.handle:
+                result = subscription.handle.take_message(subscription.msg_type, True)
+            if result is None:
+                break
+            self.on_message(topic, *result)
+            taken += 1
         return taken
 
     # -- shutdown ----------------------------------------------------------------------------------------------
