@@ -6,7 +6,8 @@
     rate: 1.0                      # playback speed factor
     topics: []                     # topics to play; [] = all
     loop: false                    # start over at the end
-    publish_clock: false           # publish /clock (rosgraph_msgs/msg/Clock) from the log time
+    publish_clock: false           # publish /clock (rosgraph_msgs/msg/Clock) from the log time; false: a
+                                   # recorded /clock is replayed as recorded
     clock_frequency_hz: 100.0
     start_delay_s: 0.0             # wait after creating the publishers [s]
     wait_for_subscribers_s: 0.0    # wait up to this long for a subscriber on every topic; 0 = do not wait [s]

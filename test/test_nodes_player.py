@@ -202,6 +202,68 @@ def test_plays_rosbag2_bags_with_filter_clock_and_loop(tmp_path, version):
     assert "loops" in out
 
 
+def write_sim_time_log(path, ticks: int = 51):
+    """A log as the recorder writes it with log_time header: /clock, a Float64 and a PoseStamped every 10 ms of
+    sim time from 0, each at log time = its sim time (the clock, or the header stamp)."""
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.serialization import serialize_message
+    from rosgraph_msgs.msg import Clock
+    from std_msgs.msg import Float64
+
+    from ship_sim_ros.recording.qos import OfferedQos, format_offered_qos
+    from ship_sim_ros.recording.writer import McapBagWriter, TopicInfo
+
+    writer = McapBagWriter(path)
+    qos = format_offered_qos([OfferedQos(history=1, depth=1000)])
+    for topic, type_name in (("/clock", "rosgraph_msgs/msg/Clock"), ("/sim/value", "std_msgs/msg/Float64"),
+                             ("/sim/pose", "geometry_msgs/msg/PoseStamped")):
+        writer.add_topic(TopicInfo(topic, type_name, qos))
+    times = [10_000_000 * i for i in range(ticks)]
+    for i, t in enumerate(times):
+        clock = Clock()
+        clock.clock.sec, clock.clock.nanosec = divmod(t, 1_000_000_000)
+        writer.write("/clock", serialize_message(clock), t)
+        writer.write("/sim/value", serialize_message(Float64(data=float(i))), t)
+        pose = PoseStamped()
+        pose.header.stamp = clock.clock
+        writer.write("/sim/pose", serialize_message(pose), t)
+    writer.close()
+    return times
+
+
+@pytest.mark.parametrize("publish_clock", [False, True])
+def test_plays_a_sim_time_log_with_its_clock(tmp_path, publish_clock):
+    """A log in sim time (log time = header stamps and /clock): the player replays it at its pace and publishes
+    /clock from the log: the recorded clock as recorded, or with publish_clock the log time (then the recorded one
+    is not replayed), which for this kind of log is the same sim time."""
+    from rosgraph_msgs.msg import Clock
+    from std_msgs.msg import Float64
+
+    bag = tmp_path / "sim_time"
+    times = write_sim_time_log(bag)
+    received = Received()
+    domain = reserve_domain_id()
+    with probe_node(domain) as node:
+        node.create_subscription(Clock, "/clock", received.callback("/clock"), reliable())
+        node.create_subscription(Float64, "/sim/value", received.callback("/sim/value"), reliable())
+        player = start_node("player", ["-p", f"input:={bag}", "-p", f"publish_clock:={str(publish_clock).lower()}",
+                                       "-p", "clock_frequency_hz:=200.0", "-p", "wait_for_subscribers_s:=20.0"],
+                            domain)
+        wait_for(lambda: received.count("/sim/value") == len(times), 30, "every replayed value", player)
+        status, out, err = finish(player)
+    assert status == 0, err
+    clock_ns = [m.clock.sec * 1_000_000_000 + m.clock.nanosec for m, _ in received.of("/clock")]
+    sent_s = [stamp / 1e9 for _, stamp in received.of("/sim/value")]
+    assert sent_s[-1] - sent_s[0] == pytest.approx((times[-1] - times[0]) / 1e9, abs=0.15)  # at the log's pace
+    if publish_clock:
+        assert "not replaying the recorded /clock" in err
+        assert clock_ns == sorted(clock_ns) and clock_ns[0] == times[0] and clock_ns[-1] == times[-1]
+        assert set(times) <= set(clock_ns)  # a tick before each message, at its log time; more between them
+    else:
+        assert clock_ns == times  # the recorded clock, every tick
+        assert "/clock" in out
+
+
 def test_bad_parameters_exit_with_one_line(tmp_path):
     not_mcap = tmp_path / "notes.mcap"
     not_mcap.write_text("not an MCAP file")

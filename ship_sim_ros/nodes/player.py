@@ -13,8 +13,13 @@ What it does:
   background thread ahead of playback (:mod:`ship_sim_ros.recording.reader`).
 - ``topics`` keeps only the listed topics (relative names resolve in the node's namespace; a log's topics
   are absolute, remap them with ``-r /old:=/new``); ``loop`` starts over at the end.
-- ``publish_clock`` publishes rosgraph_msgs/msg/Clock on ``/clock`` from the log time, at
-  ``clock_frequency_hz`` and before each message; a recorded /clock is then not replayed.
+- Plays either kind of log the recorder writes (``log_time``): in ``receive`` time (wall clock) or in ``header``
+  time (sim time: header stamps and /clock), or a rosbag2 bag; the pace is always the log time's.
+- /clock from the log: a recorded /clock (rosgraph_msgs/msg/Clock) is replayed like any topic, as recorded. With
+  ``publish_clock`` (default off) the player publishes its own /clock from the log time instead, at
+  ``clock_frequency_hz`` and before each message, and the recorded /clock is not replayed: for a log in sim time
+  that is the same sim time, finer grained; for a log in receive time it is the wall time of the recording.
+  Nodes with ``use_sim_time`` then follow the replay either way.
 - Each topic is offered the QoS its recorded publishers offered (``offered_qos_profiles``, rosbag2's rule: their
   common profile, otherwise reliable and volatile) with a history of ``qos_depth``. Topics whose message type
   cannot be imported, or that are not CDR, are skipped with a warning.
@@ -57,7 +62,8 @@ PARAMETERS = (
     Param("rate", "float", 1.0, "playback speed, as a multiple of the recorded timing", exclusive_minimum=0.0),
     Param("topics", "str_list", [], "topics to play; empty = all"),
     Param("loop", "bool", False, "start over at the end of the log"),
-    Param("publish_clock", "bool", False, "publish /clock (rosgraph_msgs/msg/Clock) from the log time"),
+    Param("publish_clock", "bool", False, "publish /clock (rosgraph_msgs/msg/Clock) from the log time instead of "
+          "replaying a recorded /clock"),
     Param("clock_frequency_hz", "float", 100.0, "how often /clock is published [Hz]", exclusive_minimum=0.0),
     Param("start_delay_s", "float", 0.0, "wait this long after creating the publishers [s]", minimum=0.0),
     Param("wait_for_subscribers_s", "float", 0.0,
