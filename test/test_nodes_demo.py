@@ -63,6 +63,34 @@ def test_demo_records_summarizes_and_plots(tmp_path):
         assert summary[key] == pytest.approx(value, abs=1e-9), key
     assert "stopped at t = 6.000 s" in (out / "simulator.log").read_text()
     assert "recorder: wrote" in (out / "recorder.log").read_text()  # finalized on SIGINT, with its statistics
+    assert_log_in_sim_time(out / "demo_bag", duration, 0.02)
+
+
+def assert_log_in_sim_time(bag, duration: float, dt: float) -> None:
+    """The demo's log runs on sim time: /clock every step from 0 to the duration, the poses logged at their header
+    stamps, the Float64 topics (no header) at the clock of their step, /tf at the poses' stamps."""
+    from rclpy.serialization import deserialize_message
+
+    from ship_sim_ros.recording.reader import iter_messages
+
+    def ns(time) -> int:
+        return time.sec * 1_000_000_000 + time.nanosec
+
+    steps = [int(round(k * dt * 1e9)) for k in range(int(round(duration / dt)) + 1)]
+    log_times: dict[str, list[int]] = {}
+    stamps: dict[str, list[int]] = {"/clock": [], "pose": []}
+    for message in iter_messages(bag):
+        name = "/clock" if message.topic == "/clock" else message.topic.split("/", 2)[-1]  # without the namespace
+        log_times.setdefault(name, []).append(message.log_time_ns)
+        if name in stamps:
+            decoded = deserialize_message(message.data, demo._message_class(message.channel.type_name))
+            stamps[name].append(ns(decoded.clock) if name == "/clock" else ns(decoded.header.stamp))
+    assert "/clock" in log_times, sorted(log_times)
+    assert demo.WATCH_TOPIC not in log_times  # the demo's watch on the run is not recorded
+    assert log_times["/clock"] == stamps["/clock"] == steps
+    assert log_times["pose"] == stamps["pose"] == steps
+    for name in ("heading", "wave/elevation", "rudder/angle", "tf"):
+        assert log_times[name] == steps, name
 
 
 def test_demo_watches_a_run_that_is_over_at_once(tmp_path):
@@ -79,14 +107,15 @@ def test_demo_watches_a_run_that_is_over_at_once(tmp_path):
     summary = json.loads(result.stdout)
     assert summary["states"] == int(round(duration / 0.02)) + 1
     assert "stopped at t = 0.100 s" in (out / "simulator.log").read_text()
+    assert_log_in_sim_time(out / "demo_bag", duration, 0.02)  # the recorder had the clock from the first step
 
 
 def test_the_simulator_waits_for_a_late_monitor(tmp_path, monkeypatch):
     """However late the demo's monitor subscribes, the simulator does not step before it is there.
 
-    The monitor here subscribes only once the simulator says it is waiting for the clock's subscriber (it would
-    have started by then otherwise). A simulator that did not wait for it finishes the run unseen, which this test
-    reports at once.
+    The monitor here subscribes only once the simulator says it is waiting for a subscriber of the monitor's watch
+    topic (it would have started by then otherwise). A simulator that did not wait for it finishes the run unseen,
+    which this test reports at once.
     """
     out = tmp_path / "late"
     simulator_log = out / "simulator.log"
@@ -95,7 +124,7 @@ def test_the_simulator_waits_for_a_late_monitor(tmp_path, monkeypatch):
         text = simulator_log.read_text() if simulator_log.exists() else ""
         if "reached duration_s" in text:
             return "finished"
-        waiting = [line for line in text.splitlines() if "waiting for" in line and f"/{demo.CLOCK_TOPIC}" in line]
+        waiting = [line for line in text.splitlines() if "waiting for" in line and f"/{demo.WATCH_TOPIC}" in line]
         return "waiting" if waiting else None
 
     class LateMonitor(demo._ClockMonitor):

@@ -7,6 +7,11 @@ so the run is reproducible and faster than real time), and stops when ``--durati
 published. Then it stops the nodes (SIGINT, wait; SIGTERM, then SIGKILL on timeout), simulator and autopilot first
 and the recorder last, so that the recorder finalizes its MCAP file.
 
+The log runs on sim time: the simulator publishes ``/clock`` and the recorder, with ``log_time: header``, logs each
+message at its header stamp (the latest /clock for messages without one, the Float64 topics), so Foxglove's
+timeline, its 3D panel (/tf, stamped like the poses) and its plots agree, from 0 to ``--duration`` s. The log has
+every topic of the simulator but ``sim/step_cost_s`` (the demo's watch on the run, see :class:`_ClockMonitor`).
+
 The summary is read back from the MCAP file (:func:`ship_sim_ros.recording.reader.iter_messages`, messages
 deserialized with rclpy): maximum roll, mean and maximum heading error, maximum rudder angle; and a PNG time series
 (roll, heading error, rudder angle, wave elevation at G) is written to ``--out``.
@@ -15,6 +20,7 @@ deserialized with rclpy): maximum roll, mean and maximum heading error, maximum 
 from __future__ import annotations
 
 import argparse
+import fcntl
 import json
 import math
 import os
@@ -22,6 +28,7 @@ import random
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -34,9 +41,15 @@ PROGRAM = "ship-sim demo"
 NODE_MODULES = {"recorder": "ship_sim_ros.nodes.recorder", "autopilot": "ship_sim_ros.nodes.autopilot",
                 "simulator": "ship_sim_ros.nodes.simulator"}
 DEMO_DOMAIN_IDS = range(90, 102)
-"""Private domain ids for the demo (the tests use 20-89; ROS recommends 0-101)."""
-CLOCK_TOPIC = "clock"
-"""Where the demo's simulator publishes its clock: /clock remapped into the demo's namespace (see _ClockMonitor)."""
+"""Private domain ids for the demo (the tests use 1-85, the benchmarks 86-89; ROS recommends 0-101). A demo holds a
+lock on its id (a file in the temporary folder), so that two demos on one machine never share a domain, and with it
+/clock."""
+DOMAIN_LOCKS = Path(tempfile.gettempdir()) / "ship_sim_ros_demo_domains"
+CLOCK_TOPIC = "/clock"
+"""The simulator's clock, recorded (the log's times for messages without a header) and watched by the demo."""
+WATCH_TOPIC = "sim/step_cost_s"
+"""The simulator's topic that only the demo's monitor subscribes to (the recorder leaves it out), so that the
+simulator's first step waits for the monitor (see _ClockMonitor)."""
 STARTUP_TIMEOUT_S = 60.0
 STOP_TIMEOUT_S = 15.0
 
@@ -199,14 +212,18 @@ class _Nodes:
 
 
 class _ClockMonitor:
-    """The demo's watch on the run: an rclpy node in this process, on the simulator's clock in the demo's namespace.
+    """The demo's watch on the run: an rclpy node in this process, on the simulator's ``/clock``.
 
     It is created before the nodes start, and the simulator holds its first step until every topic it publishes in
-    the namespace, the clock included, has a matched subscriber (``wait_for_subscribers: ['*']``). The recorder
-    is told not to record the clock, so this monitor is the clock's only subscriber: the simulator cannot start
-    before the monitor is matched, and the monitor sees every step, however late discovery finds it. (Discovery
-    between processes that start together can take more than 3 s, the participants' announcement period; a run
-    in lockstep is over in about a second, so a monitor the simulator did not wait for could miss all of it.)
+    the namespace has a subscriber and every subscriber it knows of is matched (``wait_for_subscribers: ['*']``).
+    The monitor subscribes to the clock, then to :data:`WATCH_TOPIC`, which the recorder is told not to record: the
+    monitor is that topic's only subscriber, so the simulator cannot start before it knows the monitor's watch, and
+    by then it knows the monitor's clock subscription too (discovery reports a participant's subscriptions in the
+    order they were made) and waits until it is matched. So the monitor sees every step, however late discovery
+    finds it. (Discovery between processes that start together can take more than 3 s, the participants'
+    announcement period; a run in lockstep is over in about a second, so a monitor the simulator did not wait for
+    could miss all of it.) The recorder's clock subscription is made before its other subscriptions for the same
+    reason.
     """
 
     def __init__(self, domain_id: int, namespace: str, discovery_range: str) -> None:
@@ -228,12 +245,14 @@ class _ClockMonitor:
             raise
 
     def subscribe(self) -> None:
-        """Subscribe to the clock (reliable, as the simulator publishes it)."""
+        """Subscribe to the clock, then to the watch topic (both reliable, as the simulator publishes them)."""
         from rclpy.qos import QoSProfile, ReliabilityPolicy
         from rosgraph_msgs.msg import Clock
+        from std_msgs.msg import Float64
 
-        self.node.create_subscription(Clock, CLOCK_TOPIC, self._on_clock,
-                                      QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        reliable = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+        self.node.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, reliable)
+        self.node.create_subscription(Float64, WATCH_TOPIC, lambda _message: None, reliable)  # the start gate
 
     def _on_clock(self, msg: Any) -> None:
         self.sim_time = max(self.sim_time, msg.clock.sec + msg.clock.nanosec * 1e-9)
@@ -270,8 +289,35 @@ def _ship_file_of(scenario_path: Path) -> Path | None:
     return path.resolve() if path.is_file() else None
 
 
+def _reserve_domain_id() -> tuple[int, Any]:
+    """A random one of :data:`DEMO_DOMAIN_IDS` that no other demo on this machine holds, and its held lock file.
+
+    When every id is held, a random one without a lock (None)."""
+    DOMAIN_LOCKS.mkdir(exist_ok=True)
+    for domain_id in random.sample(DEMO_DOMAIN_IDS, len(DEMO_DOMAIN_IDS)):
+        handle = open(DOMAIN_LOCKS / f"{domain_id}.lock", "ab")  # noqa: SIM115 - held for the run, closed after it
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            handle.close()
+            continue
+        return domain_id, handle
+    return random.choice(DEMO_DOMAIN_IDS), None
+
+
 def run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id: int | None = None) -> DemoSummary:
     """Run the three nodes for ``duration`` s of sim time; return the summary of the recorded log."""
+    lock = None
+    if domain_id is None:
+        domain_id, lock = _reserve_domain_id()
+    try:
+        return _run_demo(scenario, duration, out, domain_id)
+    finally:
+        if lock is not None:
+            lock.close()
+
+
+def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id: int) -> DemoSummary:
     from ..config import package_config_dir, resolve_config_path
     from ..scenario import load_scenario
 
@@ -282,7 +328,6 @@ def run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id: 
     bag = out / "demo_bag"
     if bag.exists():
         raise DemoError(f"{bag} exists already: remove it or choose another --out")
-    domain_id = random.choice(DEMO_DOMAIN_IDS) if domain_id is None else domain_id
     namespace = f"/ship_sim_demo_{os.getpid()}"
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
                PYTHONUNBUFFERED="1")
@@ -295,11 +340,12 @@ def run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id: 
     started = time.monotonic()
     monitor = _ClockMonitor(domain_id, namespace, env["ROS_AUTOMATIC_DISCOVERY_RANGE"])
     try:
-        # The recorder stamps log time with its reception (wall) time: with use_sim_time its topic discovery would
-        # wait for a clock that the simulator only publishes once the recorder has subscribed. It leaves the clock
-        # to the monitor, whose subscription is the one the simulator's start waits for.
+        # The recorder logs in sim time from the messages themselves (log_time header: header stamps, else the
+        # latest /clock), not with use_sim_time, whose discovery would wait for a clock that the simulator only
+        # publishes once the recorder has subscribed. It leaves the watch topic to the monitor, whose subscription
+        # is the one the simulator's start waits for.
         recorder_args = [*common, "--params-file", str(config / "recorder.yaml"), "-p", f"output:={bag}",
-                         "-p", f"exclude_topics:=[{CLOCK_TOPIC}]"]
+                         "-p", "log_time:=header", "-p", f"exclude_topics:=[{WATCH_TOPIC}]"]
         ship_file = _ship_file_of(scenario_path)
         if ship_file is not None:
             recorder_args += ["-p", f"hull.ship_file:={ship_file}"]
@@ -313,8 +359,7 @@ def run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id: 
         if control.heading_setpoint is not None:
             autopilot_args += ["-p", f"heading_setpoint_deg:={math.degrees(control.heading_setpoint)!r}"]
         nodes.start("autopilot", autopilot_args)
-        nodes.start("simulator", [*common, "-r", f"/clock:={namespace}/{CLOCK_TOPIC}",
-                                  "--params-file", str(config / "simulator.yaml"),
+        nodes.start("simulator", [*common, "--params-file", str(config / "simulator.yaml"),
                                   "-p", f"scenario:={scenario_path}", "-p", f"dt:={dt!r}", "-p", "mode:=fast",
                                   "-p", "lockstep:=true", "-p", "publish_clock:=true",
                                   "-p", f"duration_s:={duration!r}",
@@ -352,7 +397,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scenario", default="scenarios/default.yaml", help="scenario file (default: the default "
                         "scenario, config/scenarios/default.yaml)")
     parser.add_argument("--domain-id", type=int, default=None,
-                        help="ROS_DOMAIN_ID (default: a random one of 90-101; the namespace is private too)")
+                        help="ROS_DOMAIN_ID (default: a random one of 90-101 that no other demo holds; the "
+                        "namespace is private too)")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
 
 
