@@ -338,7 +338,7 @@ def _memory_stage_offsets(kernels: np.ndarray, history: np.ndarray, head: int, r
         offsets[2, rows[p]] += 0.5 * dt * first_samples[2, p] * history[p, head]
 
 
-def tail_integral(times: np.ndarray, values: np.ndarray) -> np.ndarray:
+def _tail_integral(times: np.ndarray, values: np.ndarray) -> np.ndarray:
     """``G(t) = ∫_t^T g dt`` (trapezoidal) of samples ``values`` (T, ...) on ``times``; ``G(T) = 0``."""
     steps = 0.5 * np.diff(times).reshape((-1,) + (1,) * (values.ndim - 1)) * (values[1:] + values[:-1])
     out = np.zeros_like(values, dtype=float)
@@ -346,7 +346,7 @@ def tail_integral(times: np.ndarray, values: np.ndarray) -> np.ndarray:
     return out
 
 
-def wave_frequency_filter(corner: float, h: float) -> tuple[np.ndarray, np.ndarray]:
+def _wave_frequency_filter(corner: float, h: float) -> tuple[np.ndarray, np.ndarray]:
     """Trapezoidal step ``x(h) = T x(0) + g (s(0) + s(h))`` of ``x1' = s − a x1``, ``x2' = x1 − a x2``."""
     system = np.array([[-corner, 0.0], [1.0, -corner]])
     identity = np.eye(2)
@@ -362,9 +362,10 @@ class MemoryForce:
     **Zero-speed law.** ``s = [v, w, φ̇, θ̇, ψ̇]`` are the seakeeping velocities (:func:`_seakeeping_velocities`):
     the horizontal velocity of G across the current heading, the vertical velocity of G relative to the water
     met at speed U, ``w = ż + U θ̃``, and the Euler-angle rates. U is the run's speed, about which strip theory is
-    linearised (with free surge the surge velocity itself may fall below it in a turn). ``K`` are the zero-speed retardation functions;
-    ``A∞`` belongs in the mass matrix, acting on the body accelerations (``ShipDynamics``). The load is returned in
-    the body frame (forces rotated, moments taken as Euler-axis moments, exact to first order).
+    linearised (with free surge the surge velocity itself may fall below it in a turn). ``K`` are the zero-speed
+    retardation functions; ``A∞`` belongs in the mass matrix, acting on the body accelerations (``ShipDynamics``).
+    The load is returned in the body frame (forces rotated, moments taken as Euler-axis moments, exact to first
+    order).
 
     **Forward speed.** Written in ``v`` and ``w`` rather than in the sway and heave of Salvesen, Tuck & Faltinsen's
     (1970) steadily translating axes (``v = ẏ − U ψ``, ``w = ż + U θ``), every speed term of their Table 1 (no
@@ -436,7 +437,7 @@ class MemoryForce:
         self.corner = float(corner or 0.0)
         grid = np.arange(n) * self.dt
         # G(τ) = ∫_τ^T K of the sway row, and the truncation residue ε = G(0) = ∫K (zero for the exact kernel).
-        sway_tail = tail_integral(retardation.times, retardation.kernels[:, 1, dofs])
+        sway_tail = _tail_integral(retardation.times, retardation.kernels[:, 1, dofs])
         residue = sway_tail[0]
 
         def sampled(times: np.ndarray) -> np.ndarray:
@@ -493,7 +494,7 @@ class MemoryForce:
             self._stage_matrices[stage, 4, _CHANNELS:c] = u * residue  # − U ε_2· d in yaw
         self._stage_offsets = np.zeros((3, 5))
         # Filter steps to the three stages (h = 0, dt/2, dt).
-        self._filters = [wave_frequency_filter(self.corner, 0.5 * stage * self.dt) for stage in range(3)]
+        self._filters = [_wave_frequency_filter(self.corner, 0.5 * stage * self.dt) for stage in range(3)]
         # Doubled ring buffer of the pairs' history values: the window [head, head + n) is contiguous, newest first.
         self._history = np.zeros((self._pair_rows.size, 2 * n))
         self._head = n
