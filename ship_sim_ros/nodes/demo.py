@@ -39,7 +39,7 @@ __all__ = ["DemoError", "DemoSummary", "build_parser", "main", "run_demo", "summ
 
 PROGRAM = "ship-sim demo"
 NODE_MODULES = {"recorder": "ship_sim_ros.nodes.recorder", "autopilot": "ship_sim_ros.nodes.autopilot",
-                "simulator": "ship_sim_ros.nodes.simulator"}
+                "simulator": "ship_sim_ros.nodes.simulator", "foxglove_bridge": "ship_sim_ros.nodes.foxglove_bridge"}
 DEMO_DOMAIN_IDS = range(90, 102)
 """Private domain ids for the demo (the tests use 1-85, the benchmarks 86-89; ROS recommends 0-101). A demo holds a
 lock on its id (a file in the temporary folder), so that two demos on one machine never share a domain, and with it
@@ -204,7 +204,8 @@ class _Nodes:
         return process.returncode
 
     def stop_all(self) -> dict[str, int | None]:
-        return {name: self.stop(name) for name in ("simulator", "autopilot", "recorder") if name in self.processes}
+        return {name: self.stop(name) for name in ("simulator", "autopilot", "foxglove_bridge", "recorder")
+                if name in self.processes}
 
     def tail(self, name: str, lines: int = 12) -> str:
         path = self.out / f"{name}.log"
@@ -305,19 +306,21 @@ def _reserve_domain_id() -> tuple[int, Any]:
     return random.choice(DEMO_DOMAIN_IDS), None
 
 
-def run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id: int | None = None) -> DemoSummary:
+def run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id: int | None = None,
+             foxglove_port: int | None = None) -> DemoSummary:
     """Run the three nodes for ``duration`` s of sim time; return the summary of the recorded log."""
     lock = None
     if domain_id is None:
         domain_id, lock = _reserve_domain_id()
     try:
-        return _run_demo(scenario, duration, out, domain_id)
+        return _run_demo(scenario, duration, out, domain_id, foxglove_port)
     finally:
         if lock is not None:
             lock.close()
 
 
-def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id: int) -> DemoSummary:
+def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id: int,
+              foxglove_port: int | None = None) -> DemoSummary:
     from ..config import package_config_dir, resolve_config_path
     from ..scenario import load_scenario
 
@@ -345,7 +348,7 @@ def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id:
         # publishes once the recorder has subscribed. It leaves the watch topic to the monitor, whose subscription
         # is the one the simulator's start waits for.
         recorder_args = [*common, "--params-file", str(config / "recorder.yaml"), "-p", f"output:={bag}",
-                         "-p", "log_time:=header", "-p", f"exclude_topics:=[{WATCH_TOPIC}]"]
+                         "-p", "log_time:=header", "-p", f"exclude_topics:=[{WATCH_TOPIC}, visual/hull, visual/waves]"]
         ship_file = _ship_file_of(scenario_path)
         if ship_file is not None:
             recorder_args += ["-p", f"hull.ship_file:={ship_file}"]
@@ -359,8 +362,13 @@ def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id:
         if control.heading_setpoint is not None:
             autopilot_args += ["-p", f"heading_setpoint_deg:={math.degrees(control.heading_setpoint)!r}"]
         nodes.start("autopilot", autopilot_args)
+        if foxglove_port is not None:  # live view (foxglove_bridge.py): the lockstep run paced in real time
+            nodes.start("foxglove_bridge", [*common, "-p", f"port:={foxglove_port}"])
+            print(f"{PROGRAM}: Foxglove: connect to ws://localhost:{foxglove_port}", file=sys.stderr, flush=True)
         nodes.start("simulator", [*common, "--params-file", str(config / "simulator.yaml"),
-                                  "-p", f"scenario:={scenario_path}", "-p", f"dt:={dt!r}", "-p", "mode:=fast",
+                                  "-p", f"scenario:={scenario_path}", "-p", f"dt:={dt!r}",
+                                  "-p", f"mode:={'fast' if foxglove_port is None else 'realtime'}",
+                                  "-p", f"visual_rate_hz:={0.0 if foxglove_port is None else 2.0}",
                                   "-p", "lockstep:=true", "-p", "publish_clock:=true",
                                   "-p", f"duration_s:={duration!r}",
                                   "-p", "wait_for_subscribers:=['*']"])
@@ -400,6 +408,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="ROS_DOMAIN_ID (default: a random one of 90-101 that no other demo holds; the "
                         "namespace is private too)")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
+    parser.add_argument("--foxglove", type=int, nargs="?", const=8765, default=None, metavar="PORT",
+                        help="serve the run live on the Foxglove WebSocket protocol at ws://localhost:PORT "
+                        "(default 8765; foxglove_bridge.py), paced in real time (still lockstep)")
 
 
 def run_from_args(args: argparse.Namespace) -> int:
@@ -411,7 +422,7 @@ def run_from_args(args: argparse.Namespace) -> int:
               file=sys.stderr)
         return 2
     try:
-        summary = run_demo(args.scenario, args.duration, args.out, args.domain_id)
+        summary = run_demo(args.scenario, args.duration, args.out, args.domain_id, args.foxglove)
     except ConfigError as error:
         print(f"{PROGRAM}: error: {error}", file=sys.stderr)
         return 2

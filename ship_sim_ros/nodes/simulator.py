@@ -64,6 +64,7 @@ from ..config import ConfigError, resolve_config_path
 from ..physics.dynamics import SimulationDiverged
 from ..physics.kinematics import rotation_matrix
 from ..physics.waves import wavenumber
+from .live_view import LIVE_VIEW_PARAMETERS, LiveView
 from .node_support import (
     Param,
     ParameterError,
@@ -127,6 +128,7 @@ PARAMETERS: tuple[Param, ...] = (
     Param("duration_s", "float", 0.0, "stop advancing at this sim time and keep the node up; 0 = never [s]",
           minimum=0.0),
 )
+PARAMETERS += LIVE_VIEW_PARAMETERS  # visual_rate_hz, visual_wave_size_m, visual_wave_resolution
 
 
 def stamp_nanoseconds(t: float) -> int:
@@ -320,6 +322,7 @@ class SimulatorNode:
         self.srv_pause = node.create_service(Trigger, "pause", self._on_pause)
         self.srv_resume = node.create_service(Trigger, "resume", self._on_resume)
         watch_parameters(node, PARAMETERS, self.apply_parameters)
+        self.live_view = LiveView(node, values, run)  # visual/hull, visual/waves (live_view.py)
 
     @property
     def real_time_factor(self) -> float:
@@ -492,6 +495,7 @@ class SimulatorNode:
             self._float(self.pub_rudder, self.rudder.angle)
         self._publish_wrenches()
         self._publish_performance()
+        self.live_view.publish(sim)
         self.published_states += 1
 
     def _publish_waves(self, s: np.ndarray, x: float, y: float, yaw: float) -> None:
