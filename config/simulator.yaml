@@ -18,3 +18,6 @@
     body_frame_id: base_link           # frame of twist and wrenches (body FLU, origin at G)
     wait_for_subscribers: []           # topics that need a subscriber before the first step: [pose]; ['*'] = all
     duration_s: 0.0                    # stop advancing at this sim time, node stays up; 0 = never
+    visual_rate_hz: 2.0                # live view: visual/hull and visual/waves markers per sim second; 0 = off
+    visual_wave_size_m: 0.0            # live view: side of the wave square around G [m]; 0 = 2 ship lengths
+    visual_wave_resolution: 40         # live view: wave grid points along a side (2-200)

@@ -215,3 +215,19 @@ def test_demo_with_foxglove_serves_the_run_and_keeps_its_result(tmp_path):
                 "max_rudder_deg"):
         assert live_summary[key] == fast_summary[key], key
     assert not (tmp_path / "live" / "foxglove_bridge.log").read_text().count("Traceback")
+
+
+def test_foxglove_layout_shows_what_the_bridge_serves():
+    from ship_sim_ros.nodes.foxglove_bridge import TF_TOPIC, TOPIC_TYPES
+    from ship_sim_ros.nodes.live_view import HULL_TOPIC, WAVES_TOPIC
+
+    layout = json.loads((ROOT / "config" / "foxglove" / "ship_sim_layout.json").read_text())
+    panels = layout["configById"]
+    (scene,) = [config for name, config in panels.items() if name.startswith("3D!")]
+    for topic in (f"/{HULL_TOPIC}", f"/{WAVES_TOPIC}", TF_TOPIC):
+        assert topic in scene["topics"], topic
+    served = {f"/{name}" for name in TOPIC_TYPES}
+    for name, config in panels.items():
+        if name.startswith("Plot!"):
+            for path in config["paths"]:
+                assert path["value"].split(".")[0] in served, path["value"]
