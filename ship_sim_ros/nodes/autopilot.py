@@ -37,8 +37,11 @@ from ..physics.autopilot import HeadingAutopilot
 from .node_support import (
     Param,
     ParameterError,
+    ServiceSlot,
     ShutdownSignals,
+    SubscriptionWaiter,
     declare_parameters,
+    freeze_startup_garbage,
     run_main,
     warn_unknown_parameters,
     watch_parameters,
@@ -48,6 +51,9 @@ from .process_exit import exit_now
 __all__ = ["PARAMETERS", "SETPOINT_PARAMETER", "AutopilotNode", "main"]
 
 PROGRAM = "autopilot"
+SERVICE_INTERVAL_S = 0.01
+"""With ``respond_to_state``, the executor (parameters, services) gets a turn every this much wall time; the
+state topics are taken directly from their subscriptions (:class:`SubscriptionWaiter`) as soon as they arrive."""
 
 PARAMETERS: tuple[Param, ...] = (
     Param("rate_hz", "float", 10.0, "command rate on the node's clock; 1/rate_hz is the controller's dt [Hz]",
@@ -105,9 +111,9 @@ class AutopilotNode:
         qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
         # Subscriptions before the publisher: a lockstep simulator that sees our command publisher can rely on
         # them being announced already.
-        node.create_subscription(Float64, "heading", self._on_heading, qos)
-        node.create_subscription(TwistStamped, "twist", self._on_twist, qos)
-        node.create_subscription(Float64, "heading/setpoint", self._on_setpoint, qos)
+        self.subscriptions = (node.create_subscription(Float64, "heading", self._on_heading, qos),
+                              node.create_subscription(TwistStamped, "twist", self._on_twist, qos),
+                              node.create_subscription(Float64, "heading/setpoint", self._on_setpoint, qos))
         self.pub_command = node.create_publisher(Float64, "rudder/command", qos)
         self.timer = None if self.respond_to_state else node.create_timer(self.period, self._on_timer)
         self._showing_setpoint = False
@@ -235,6 +241,16 @@ def _body(args: list[str]) -> int:
         node.get_logger().info(f"c1 {values['c1']:g}, c2 {values['c2_s']:g} s, ci {values['ci_per_s']:g} /s, {how}")
         executor = SingleThreadedExecutor()
         executor.add_node(node)
+        freeze_startup_garbage()
+        if pilot.respond_to_state:  # answer each state as soon as it is here: no executor turn per message
+            waiter = SubscriptionWaiter(node.context, pilot.subscriptions)
+            slot = ServiceSlot(SERVICE_INTERVAL_S)
+            while not signals.requested:
+                if slot.due():
+                    executor.spin_once(timeout_sec=0.0)
+                waiter.take()
+                if waiter.wait(min(0.05, slot.left())):
+                    waiter.take()
         while not signals.requested:
             executor.spin_once(timeout_sec=0.05)
         node.get_logger().info(f"stopped after {pilot.commands_sent} commands")

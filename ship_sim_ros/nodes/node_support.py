@@ -13,21 +13,32 @@
   answers ``SetParametersResult(successful=False, reason=...)`` with the one-line message. With
   ``declare_parameters(..., runtime_changes=True)`` the others are declared read-only, so rclpy refuses them
   ("Trying to set a read-only parameter: <name>.") and ``ros2 param describe`` shows them as such.
+- Hot loops (the simulator's lockstep and pacing, the autopilot's answers): :class:`SubscriptionWaiter` waits on
+  a few subscriptions directly (one rcl wait set, built once) and hands their messages to their callbacks, where
+  the executor's ``spin_once`` rebuilds a wait set of every entity of the node (services, parameter services,
+  each publisher's QoS events) at each call, about half a millisecond of Python. :class:`ServiceSlot` tells when
+  the executor is due again for the rest (services, parameters), and :func:`freeze_startup_garbage` moves the
+  objects of the imports and the model build out of the garbage collector's sight, so that no full collection
+  walks them in the loop (pauses of tens of milliseconds).
 """
 
 from __future__ import annotations
 
+import gc
 import math
 import re
 import signal
 import sys
+import time
 from collections.abc import Callable, Sequence
+from contextlib import ExitStack
 from dataclasses import dataclass
 from types import FrameType
 from typing import Any
 
-__all__ = ["Param", "ParameterError", "ShutdownSignals", "check_changes", "declare_parameters", "run_main",
-           "warn_unknown_parameters", "watch_parameters"]
+__all__ = ["Param", "ParameterError", "ServiceSlot", "ShutdownSignals", "SubscriptionWaiter", "check_changes",
+           "declare_parameters", "freeze_startup_garbage", "run_main", "warn_unknown_parameters",
+           "watch_parameters"]
 
 # Parameters rclpy declares on every node.
 BUILTIN_PARAMETERS = frozenset({"use_sim_time", "start_type_description_service"})
@@ -206,6 +217,79 @@ class ShutdownSignals:
         """Reinstall the handlers that were there before."""
         for sig, handler in self._previous.items():
             signal.signal(sig, handler)
+
+
+class SubscriptionWaiter:
+    """Wait on ``subscriptions`` of a node directly and call their callbacks, without the executor.
+
+    The callbacks get what the executor would pass them (the message, and the message info when they take it),
+    so messages may be taken here or by the executor, whichever comes first.
+    """
+
+    def __init__(self, context: Any, subscriptions: Sequence[Any]) -> None:
+        from rclpy.impl.implementation_singleton import rclpy_implementation
+        from rclpy.subscription import Subscription
+
+        self.context = context
+        self.subscriptions = list(subscriptions)
+        self._with_info = [s._callback_type is Subscription.CallbackType.WithMessageInfo for s in self.subscriptions]
+        with context.handle:
+            self.wait_set = rclpy_implementation.WaitSet(len(self.subscriptions), 0, 0, 0, 0, 0, context.handle)
+
+    def take(self) -> int:
+        """Every message waiting now, each handed to its subscription's callback; returns how many."""
+        count = 0
+        for sub, with_info in zip(self.subscriptions, self._with_info):
+            while True:
+                with sub.handle:
+                    taken = sub.handle.take_message(sub.msg_type, sub.raw)
+                if taken is None:
+                    break
+                if with_info:
+                    sub.callback(taken[0], taken[1])
+                else:
+                    sub.callback(taken[0])
+                count += 1
+        return count
+
+    def wait(self, timeout_s: float) -> bool:
+        """Block until a message is waiting on one of the subscriptions, or ``timeout_s``; True if one is."""
+        with ExitStack() as stack:
+            stack.enter_context(self.context.handle)
+            for sub in self.subscriptions:
+                stack.enter_context(sub.handle)
+            self.wait_set.clear_entities()
+            for sub in self.subscriptions:
+                self.wait_set.add_subscription(sub.handle)
+            self.wait_set.wait(max(0, int(timeout_s * 1e9)))
+            return bool(self.wait_set.get_ready_entities("subscription"))
+
+
+class ServiceSlot:
+    """When a hot loop should hand the executor a turn (services, parameters): every ``interval_s`` of wall time."""
+
+    def __init__(self, interval_s: float, clock: Callable[[], float] = time.monotonic) -> None:
+        self.interval = interval_s
+        self.clock = clock
+        self.next = clock()
+
+    def due(self) -> bool:
+        """True (and the next turn scheduled) when a turn is due."""
+        now = self.clock()
+        if now < self.next:
+            return False
+        self.next = now + self.interval
+        return True
+
+    def left(self) -> float:
+        """Wall time until the next turn [s] (0 when due)."""
+        return max(0.0, self.next - self.clock())
+
+
+def freeze_startup_garbage() -> None:
+    """Collect once, then keep every object alive now (imports, the model) out of later collections."""
+    gc.collect()
+    gc.freeze()
 
 
 def _one_line(text: str) -> str:

@@ -68,8 +68,11 @@ from .live_view import LIVE_VIEW_PARAMETERS, LiveView
 from .node_support import (
     Param,
     ParameterError,
+    ServiceSlot,
     ShutdownSignals,
+    SubscriptionWaiter,
     declare_parameters,
+    freeze_startup_garbage,
     run_main,
     warn_unknown_parameters,
     watch_parameters,
@@ -93,6 +96,9 @@ MAX_LAG_S = 0.5
 """In paced modes, a simulation more than this far (wall seconds) behind its schedule restarts the schedule."""
 SPIN_SLICE_S = 0.05
 """Longest single wait, so that a SIGINT or SIGTERM is seen promptly."""
+SERVICE_INTERVAL_S = 0.01
+"""While stepping, the executor (services, parameters) gets a turn every this much wall time; rudder commands are
+taken directly from their subscriptions (:class:`SubscriptionWaiter`) every step."""
 MATCH_GRACE_S = 2.0
 """Lockstep start: how long to wait, once a controller is there, for every subscriber in the graph to match."""
 MAX_DT_S = 1.0
@@ -187,6 +193,9 @@ class Lockstep:
         self.published_wall_ns = 0
         self.command: float | None = None
         self.dropped = 0
+        self.round_trips = 0
+        self.round_trip_sum_ns = 0
+        self.round_trip_max_ns = 0
 
     def open(self, stamp_ns: int, published_wall_ns: int) -> None:
         """State ``stamp_ns`` is being published now (wall clock ``published_wall_ns``): wait for its command."""
@@ -207,7 +216,16 @@ class Lockstep:
             self.dropped += 1
             return False
         self.command = value
+        self._count_round_trip()
         return True
+
+    def _count_round_trip(self) -> None:
+        """Wall time from the state's publication to its command's arrival here (the lockstep round trip)."""
+        if self.published_wall_ns:
+            elapsed = time.time_ns() - self.published_wall_ns
+            self.round_trips += 1
+            self.round_trip_sum_ns += elapsed
+            self.round_trip_max_ns = max(self.round_trip_max_ns, elapsed)
 
     def offer_stamped(self, value: float, stamp_ns: int) -> bool:
         """A stamped command; True if it answers the state now waiting for its command."""
@@ -215,6 +233,7 @@ class Lockstep:
             self.dropped += 1
             return False
         self.command = value
+        self._count_round_trip()
         return True
 
 
@@ -263,6 +282,21 @@ class SimulatorNode:
         self.msg_float = Float64
         self.msg_pose, self.msg_twist, self.msg_odom = PoseStamped, TwistStamped, Odometry
         self.msg_wrench, self.msg_clock = WrenchStamped, Clock
+        # One message object per topic, filled and sent at each publication (publish serializes at once): no
+        # allocation of messages per step. odom shares pose's pose and twist's twist.
+        self._float_msg = Float64()
+        self._pose_msg = PoseStamped()
+        self._pose_msg.header.frame_id = values["world_frame_id"]
+        self._twist_msg = TwistStamped()
+        self._twist_msg.header.frame_id = values["body_frame_id"]
+        self._odom_msg = Odometry()
+        self._odom_msg.header.frame_id = values["world_frame_id"]
+        self._odom_msg.child_frame_id = values["body_frame_id"]
+        self._odom_msg.pose.pose = self._pose_msg.pose
+        self._odom_msg.twist.twist = self._twist_msg.twist
+        self._wrench_msg = WrenchStamped()
+        self._wrench_msg.header.frame_id = values["body_frame_id"]
+        self._clock_msg = Clock()
         self.pub_pose = node.create_publisher(PoseStamped, "pose", qos)
         self.pub_twist = node.create_publisher(TwistStamped, "twist", qos)
         self.pub_odom = node.create_publisher(Odometry, "odom", qos)
@@ -450,46 +484,45 @@ class SimulatorNode:
     # -- publishing -----------------------------------------------------------------------------------------
 
     def _float(self, publisher: Any, value: float) -> None:
-        publisher.publish(self.msg_float(data=float(value)))
+        if publisher.get_subscription_count():
+            msg = self._float_msg
+            msg.data = float(value)
+            publisher.publish(msg)
 
     def publish_clock(self) -> None:
-        """/clock at the current sim time (when enabled)."""
-        if self.pub_clock is not None:
-            msg = self.msg_clock()
-            msg.clock = time_message(stamp_nanoseconds(self.sim.t))
+        """/clock at the current sim time (when enabled and someone listens)."""
+        if self.pub_clock is not None and self.pub_clock.get_subscription_count():
+            msg = self._clock_msg
+            msg.clock.sec, msg.clock.nanosec = divmod(stamp_nanoseconds(self.sim.t), 1_000_000_000)
             self.pub_clock.publish(msg)
 
     def publish_state(self) -> None:
-        """Every state topic at the current sim time; the node stops (SimulationDiverged) rather than send NaN."""
+        """Every state topic at the current sim time; the node stops (SimulationDiverged) rather than send NaN.
+
+        A topic without a subscriber (matched now) is not built nor sent: nobody would get it (the state topics
+        are volatile), and a run in lockstep or ``fast`` mode spends much of its time publishing."""
         sim = self.sim
         s = sim.state
         if not np.all(np.isfinite(s)):
             raise SimulationDiverged(f"simulation diverged at t = {sim.t:.3f} s: non-finite state {s}")
-        stamp = time_message(stamp_nanoseconds(sim.t))
+        sec, nanosec = divmod(stamp_nanoseconds(sim.t), 1_000_000_000)
         x, y, z, roll, pitch, yaw = (float(v) for v in s[:6])
-        qx, qy, qz, qw = quaternion_from_euler(roll, pitch, yaw)
-
-        pose = self.msg_pose()
-        pose.header.stamp, pose.header.frame_id = stamp, self.world_frame
-        pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = x, y, z
-        o = pose.pose.orientation
-        o.x, o.y, o.z, o.w = qx, qy, qz, qw
-
-        twist = self.msg_twist()
-        twist.header.stamp, twist.header.frame_id = stamp, self.body_frame
+        pose, twist, odom = self._pose_msg, self._twist_msg, self._odom_msg
+        for msg in (pose, twist, odom):
+            msg.header.stamp.sec, msg.header.stamp.nanosec = sec, nanosec
+        p, o = pose.pose.position, pose.pose.orientation
+        p.x, p.y, p.z = x, y, z
+        o.x, o.y, o.z, o.w = quaternion_from_euler(roll, pitch, yaw)
         lin, ang = twist.twist.linear, twist.twist.angular
         lin.x, lin.y, lin.z, ang.x, ang.y, ang.z = (float(v) for v in s[6:])
-
-        odom = self.msg_odom()
-        odom.header.stamp, odom.header.frame_id = stamp, self.world_frame
-        odom.child_frame_id = self.body_frame
-        odom.pose.pose = pose.pose
-        odom.twist.twist = twist.twist
-
-        self.pub_pose.publish(pose)
-        self.pub_twist.publish(twist)
-        self.pub_odom.publish(odom)
+        # The controller's inputs (twist, heading) first: it can answer while the rest goes out.
+        if self.pub_twist.get_subscription_count():
+            self.pub_twist.publish(twist)
         self._float(self.pub_heading, wrap_heading(yaw))
+        if self.pub_pose.get_subscription_count():
+            self.pub_pose.publish(pose)
+        if self.pub_odom.get_subscription_count():
+            self.pub_odom.publish(odom)
         self._publish_waves(s, x, y, yaw)
         if self.pub_rudder is not None:
             self._float(self.pub_rudder, self.rudder.angle)
@@ -499,6 +532,9 @@ class SimulatorNode:
         self.published_states += 1
 
     def _publish_waves(self, s: np.ndarray, x: float, y: float, yaw: float) -> None:
+        if not any(p is not None and p.get_subscription_count()
+                   for p in (self.pub_elevation, self.pub_relative_direction, self.pub_encounter)):
+            return
         elevation = float(self.run.waves.elevation(np.array([x]), np.array([y]), self.sim.t)[0])
         if math.isfinite(elevation):
             self._float(self.pub_elevation, elevation)
@@ -514,13 +550,13 @@ class SimulatorNode:
     def _publish_wrenches(self) -> None:
         if self.forces_time is None:
             return
-        stamp = time_message(stamp_nanoseconds(self.forces_time))
+        sec, nanosec = divmod(stamp_nanoseconds(self.forces_time), 1_000_000_000)
+        msg = self._wrench_msg
+        msg.header.stamp.sec, msg.header.stamp.nanosec = sec, nanosec
         for name, load in self.sim.last_forces.items():
             publisher = self.pub_wrench.get(name)
-            if publisher is None or not np.all(np.isfinite(load)):
+            if publisher is None or not publisher.get_subscription_count() or not np.all(np.isfinite(load)):
                 continue
-            msg = self.msg_wrench()
-            msg.header.stamp, msg.header.frame_id = stamp, self.body_frame
             f, m = msg.wrench.force, msg.wrench.torque
             f.x, f.y, f.z, m.x, m.y, m.z = (float(v) for v in load)
             publisher.publish(msg)
@@ -569,6 +605,10 @@ class SimulatorNode:
                 f"published); commands accepted {self.accepted_commands}, rejected {self.rejected_commands}")
         if self.lockstep_enabled:
             text += f"; lockstep timeouts {self.lockstep_timeouts}, commands dropped {self.lockstep.dropped}"
+            lock = self.lockstep
+            if lock.round_trips:
+                text += (f"; round trip mean {lock.round_trip_sum_ns / lock.round_trips / 1e6:.3f} ms, max "
+                         f"{lock.round_trip_max_ns / 1e6:.3f} ms")
         if self.schedule.paced or self.missed_deadlines or self.schedule_restarts:
             text += f"; missed deadlines {self.missed_deadlines}, schedule restarts {self.schedule_restarts}"
         if self.resets or self.pauses:
@@ -583,6 +623,18 @@ class _Loop:
         self.s = sim_node
         self.executor = executor
         self.signals = signals
+        self.commands = SubscriptionWaiter(sim_node.node.context, (sim_node.sub_command,
+                                                                   sim_node.sub_command_stamped))
+        self.service = ServiceSlot(SERVICE_INTERVAL_S)
+
+    def poll(self, timeout: float) -> None:
+        """The rudder commands waiting now, the executor when its turn is due (:data:`SERVICE_INTERVAL_S`), then
+        a wait of at most ``timeout`` for a command (cut short by the executor's next turn)."""
+        if self.service.due():
+            self.executor.spin_once(timeout_sec=0.0)
+        self.commands.take()
+        if timeout > 0.0 and self.commands.wait(min(timeout, self.service.left())):
+            self.commands.take()
 
     def spin_for(self, seconds: float) -> None:
         """Take callbacks for ``seconds`` of wall time (0: only those ready now)."""
@@ -659,9 +711,12 @@ class _Loop:
         s = self.s
         timeout = s.values["lockstep_timeout_s"]
         end = time.monotonic() + timeout if timeout > 0 else math.inf
-        while s.lockstep.command is None:
+        while True:
+            # Checked before the command: a pause taken in the same poll as the command comes first.
             if self.signals.requested or s.paused or s.generation != generation:
                 return False
+            if s.lockstep.command is not None:
+                break
             remaining = end - time.monotonic()
             if remaining <= 0.0:
                 s.lockstep_timeouts += 1
@@ -670,7 +725,7 @@ class _Loop:
                               f"{s.values['command_timeout_policy']} ({s.lockstep_timeouts} timeouts so far)",
                               throttle_duration_sec=2.0)
                 break
-            self.executor.spin_once(timeout_sec=min(remaining, SPIN_SLICE_S))
+            self.poll(min(remaining, SPIN_SLICE_S))
         s.lockstep.close()
         return True
 
@@ -692,7 +747,7 @@ class _Loop:
         while True:
             # The deadline is read again after every slice: a new pace (a parameter) applies within one slice.
             remaining = max(0.0, schedule.deadline(s.sim.t) - time.monotonic()) if schedule.paced else 0.0
-            self.executor.spin_once(timeout_sec=min(remaining, SPIN_SLICE_S))
+            self.poll(min(remaining, SPIN_SLICE_S))
             if self.signals.requested or s.paused or s.generation != generation:
                 return
             if not schedule.paced or schedule.deadline(s.sim.t) <= time.monotonic():
@@ -788,6 +843,7 @@ def _body(args: list[str]) -> int:
             exit_now(PROGRAM, error)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
+        freeze_startup_garbage()  # no full collection walks the imports and the model while stepping
         try:
             status = _Loop(sim_node, executor, signals).run()
         except SimulationDiverged as error:
