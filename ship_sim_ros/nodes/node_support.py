@@ -285,6 +285,14 @@ class ServiceSlot:
         """Wall time until the next turn [s] (0 when due)."""
         return max(0.0, self.next - self.clock())
 
+    def overdue(self) -> float:
+        """How long the next turn has been due [s] (negative: due in that much)."""
+        return self.clock() - self.next
+
+    def take(self) -> None:
+        """A turn taken now: the next one an interval from now."""
+        self.next = self.clock() + self.interval
+
 
 def freeze_startup_garbage() -> None:
     """Collect once, then keep every object alive now (imports, the model) out of later collections."""

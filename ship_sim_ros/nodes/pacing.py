@@ -5,15 +5,42 @@ A :class:`Schedule` maps sim time to wall-clock deadlines at a real-time factor 
 the pace changes (``mode`` or ``real_time_factor`` set at runtime), after a pause, after a reset, or when the
 simulation has fallen too far behind: the new pace applies from that moment on, and there is no burst of steps to
 catch up on time that went by at another pace (or paused).
+
+:func:`paced_wait` says how the node spends the wall time left before a deadline: the executor's turn (services,
+parameters) while there is room for it, then a blocking wait on the rudder commands until just before the
+deadline, and the last :data:`SPIN_MARGIN_S` polling the clock, so that the state goes out at its deadline and not
+when the operating system next wakes the process (a sleep can end a scheduler tick late).
 """
 
 from __future__ import annotations
 
 import math
 
-__all__ = ["MODES", "Schedule", "pace_factor"]
+__all__ = ["EXECUTOR_ROOM_S", "MAX_TURN_DELAY_S", "MODES", "SPIN_MARGIN_S", "Schedule", "pace_factor", "paced_wait"]
 
 MODES = ("realtime", "fast", "rtf")
+SPIN_MARGIN_S = 0.0005
+"""The last stretch before a deadline is spent polling the clock instead of blocking [s]."""
+EXECUTOR_ROOM_S = 0.002
+"""The executor's turn (about half a millisecond, more on a loaded machine) is taken only this far from a deadline."""
+MAX_TURN_DELAY_S = 0.05
+"""A turn that has waited this long for room is taken anyway: services and parameters are never starved."""
+
+
+def paced_wait(remaining: float, turn_overdue: float) -> tuple[str, float]:
+    """What to do with ``remaining`` wall seconds to the next deadline, the executor's turn due since
+    ``turn_overdue`` seconds (negative: not due yet).
+
+    Returns ``("due", 0)`` (the deadline has come), ``("turn", 0)`` (give the executor its turn now),
+    ``("block", s)`` (wait on the commands for at most ``s``) or ``("spin", remaining)`` (poll the clock).
+    """
+    if remaining <= 0.0:
+        return "due", 0.0
+    if turn_overdue >= 0.0 and (remaining > EXECUTOR_ROOM_S or turn_overdue > MAX_TURN_DELAY_S):
+        return "turn", 0.0
+    if remaining > SPIN_MARGIN_S:
+        return "block", remaining - SPIN_MARGIN_S
+    return "spin", remaining
 
 
 def pace_factor(mode: str, real_time_factor: float) -> float:

@@ -77,7 +77,7 @@ from .node_support import (
     warn_unknown_parameters,
     watch_parameters,
 )
-from .pacing import MODES, Schedule, pace_factor
+from .pacing import MODES, Schedule, pace_factor, paced_wait
 from .process_exit import exit_now
 
 if TYPE_CHECKING:
@@ -647,6 +647,21 @@ class _Loop:
                 return
             self.executor.spin_once(timeout_sec=min(remaining, SPIN_SLICE_S))
 
+    def paced_slice(self, deadline: float) -> None:
+        """One slice of the wait for ``deadline`` (monotonic wall time), as :func:`.pacing.paced_wait` says."""
+        action, seconds = paced_wait(deadline - time.monotonic(), self.service.overdue())
+        if action == "turn":
+            self.service.take()
+            self.executor.spin_once(timeout_sec=0.0)
+        elif action == "block":
+            self.commands.take()
+            if self.commands.wait(min(seconds, SPIN_SLICE_S)):
+                self.commands.take()
+        elif action == "spin":
+            self.commands.take()
+            while time.monotonic() < deadline:
+                pass
+
     def expand_topics(self, patterns: list[str], published: list[str]) -> list[str]:
         """Fully qualified names of ``patterns``: plain names resolve in the node's namespace; a glob (``*``,
         ``wrench/*``) stands for every topic the simulator publishes in its namespace whose relative name matches."""
@@ -746,8 +761,10 @@ class _Loop:
                 s.missed_deadlines += 1
         while True:
             # The deadline is read again after every slice: a new pace (a parameter) applies within one slice.
-            remaining = max(0.0, schedule.deadline(s.sim.t) - time.monotonic()) if schedule.paced else 0.0
-            self.poll(min(remaining, SPIN_SLICE_S))
+            if schedule.paced:
+                self.paced_slice(schedule.deadline(s.sim.t))
+            else:
+                self.poll(0.0)
             if self.signals.requested or s.paused or s.generation != generation:
                 return
             if not schedule.paced or schedule.deadline(s.sim.t) <= time.monotonic():
