@@ -515,12 +515,18 @@ class SimulatorNode:
         o.x, o.y, o.z, o.w = quaternion_from_euler(roll, pitch, yaw)
         lin, ang = twist.twist.linear, twist.twist.angular
         lin.x, lin.y, lin.z, ang.x, ang.y, ang.z = (float(v) for v in s[6:])
-        # The controller's inputs (twist, heading) first: it can answer while the rest goes out.
-        if self.pub_twist.get_subscription_count():
-            self.pub_twist.publish(twist)
-        self._float(self.pub_heading, wrap_heading(yaw))
+        # Lockstep: the controller's inputs (twist, heading) first, it can answer while the rest goes out; paced or
+        # fast: pose first, the topic a viewer follows.
+        if self.lockstep_enabled:
+            if self.pub_twist.get_subscription_count():
+                self.pub_twist.publish(twist)
+            self._float(self.pub_heading, wrap_heading(yaw))
         if self.pub_pose.get_subscription_count():
             self.pub_pose.publish(pose)
+        if not self.lockstep_enabled:
+            if self.pub_twist.get_subscription_count():
+                self.pub_twist.publish(twist)
+            self._float(self.pub_heading, wrap_heading(yaw))
         if self.pub_odom.get_subscription_count():
             self.pub_odom.publish(odom)
         self._publish_waves(s, x, y, yaw)
