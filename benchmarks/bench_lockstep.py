@@ -22,43 +22,17 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import re
-import signal
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+from node_processes import ROOT, node_environment, start_node, stop_node
+
 DEFAULT_SCENARIO = ROOT / "config" / "scenarios" / "default.yaml"
 _STAMP = r"\[INFO\] \[(\d+\.\d+)\]"
-
-
-def _environment(domain_id: int) -> dict[str, str]:
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
-               PYTHONUNBUFFERED="1")
-    env["PYTHONPATH"] = os.pathsep.join(p for p in (str(ROOT), env.get("PYTHONPATH", "")) if p)
-    return env
-
-
-def _start(module: str, params: dict[str, str], env: dict[str, str], log: Path,
-           profile: Path | None = None) -> subprocess.Popen:
-    args = [sys.executable, *(["-m", "cProfile", "-o", str(profile)] if profile else []), "-m", module, "--ros-args"]
-    for name, value in params.items():
-        args += ["-p", f"{name}:={value}"]
-    return subprocess.Popen(args, stdout=open(log, "wb"), stderr=subprocess.STDOUT, env=env, cwd=ROOT)
-
-
-def _stop(process: subprocess.Popen) -> None:
-    if process.poll() is None:
-        process.send_signal(signal.SIGINT)
-        try:
-            process.wait(15)
-        except subprocess.TimeoutExpired:
-            process.kill()
-            process.wait()
 
 
 def read_simulator_log(text: str, duration: float) -> dict:
@@ -94,11 +68,11 @@ def run_lockstep(scenario_path: Path, duration: float, domain_id: int, profile: 
     from ship_sim_ros.scenario import load_scenario
 
     scenario = load_scenario(scenario_path)
-    env = _environment(domain_id)
+    env = node_environment(domain_id)
     logs = Path(tempfile.mkdtemp(prefix="bench_lockstep_"))
     started = time.monotonic()
-    autopilot = _start("ship_sim_ros.nodes.autopilot", _autopilot_parameters(scenario), env, logs / "autopilot.log")
-    simulator = _start("ship_sim_ros.nodes.simulator", {
+    autopilot = start_node("ship_sim_ros.nodes.autopilot", _autopilot_parameters(scenario), env, logs / "autopilot.log")
+    simulator = start_node("ship_sim_ros.nodes.simulator", {
         "scenario": str(scenario_path), "dt": repr(scenario.time_step), "mode": "fast", "lockstep": "true",
         "lockstep_timeout_s": "10.0", "duration_s": repr(duration)}, env, logs / "simulator.log", profile)
     try:
@@ -111,8 +85,8 @@ def run_lockstep(scenario_path: Path, duration: float, domain_id: int, profile: 
             time.sleep(0.05)
         total = time.monotonic() - started
     finally:
-        _stop(simulator)
-        _stop(autopilot)
+        stop_node(simulator)
+        stop_node(autopilot)
     result = read_simulator_log((logs / "simulator.log").read_text(errors="replace"), duration)
     result["start_to_finish_wall_s"] = total
     return result
@@ -123,7 +97,7 @@ def run_demo(duration: float) -> dict:
     out = Path(tempfile.mkdtemp(prefix="bench_lockstep_demo_"))
     started = time.monotonic()
     completed = subprocess.run([sys.executable, "-m", "ship_sim_ros.cli", "demo", "--duration", repr(duration),
-                                "--out", str(out / "run")], cwd=ROOT, env=_environment(0),
+                                "--out", str(out / "run")], cwd=ROOT, env=node_environment(0),
                                stdin=subprocess.DEVNULL, capture_output=True, text=True)
     if completed.returncode != 0:
         raise RuntimeError(f"ship-sim demo failed: {completed.stderr[-2000:]}")

@@ -22,40 +22,13 @@ import argparse
 import json
 import os
 import re
-import signal
-import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
-
-ROOT = Path(__file__).resolve().parent.parent
-
-
-def _environment(domain_id: int) -> dict[str, str]:
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
-               PYTHONUNBUFFERED="1")
-    env["PYTHONPATH"] = os.pathsep.join(p for p in (str(ROOT), env.get("PYTHONPATH", "")) if p)
-    return env
-
-
-def _start(module: str, params: dict[str, str], env: dict[str, str], log: Path) -> subprocess.Popen:
-    args = [sys.executable, "-m", module, "--ros-args"]
-    for name, value in params.items():
-        args += ["-p", f"{name}:={value}"]
-    return subprocess.Popen(args, stdout=open(log, "wb"), stderr=subprocess.STDOUT, env=env, cwd=ROOT)
-
-
-def _stop(process: subprocess.Popen) -> None:
-    if process.poll() is None:
-        process.send_signal(signal.SIGINT)
-        try:
-            process.wait(15)
-        except subprocess.TimeoutExpired:
-            process.kill()
-            process.wait()
+from node_processes import ROOT, node_environment, start_node, stop_node
 
 
 def _rolling_minimum(values: np.ndarray, half_width: int) -> np.ndarray:
@@ -82,7 +55,7 @@ def measure(duration: float, rate_hz: float, scenario: str, domain_id: int, auto
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.qos import QoSProfile, ReliabilityPolicy
 
-    env = _environment(domain_id)
+    env = node_environment(domain_id)
     os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     context = Context()
     rclpy.init(context=context, domain_id=domain_id, args=[])
@@ -100,10 +73,10 @@ def measure(duration: float, rate_hz: float, scenario: str, domain_id: int, auto
     logs = Path(tempfile.mkdtemp(prefix="bench_jitter_"))
     processes = []
     if autopilot:
-        processes.append(_start("ship_sim_ros.nodes.autopilot", {"rate_hz": "10.0"}, env, logs / "autopilot.log"))
+        processes.append(start_node("ship_sim_ros.nodes.autopilot", {"rate_hz": "10.0"}, env, logs / "autopilot.log"))
     period = 1.0 / rate_hz
     started = time.monotonic()
-    simulator = _start("ship_sim_ros.nodes.simulator", {
+    simulator = start_node("ship_sim_ros.nodes.simulator", {
         "scenario": scenario, "dt": repr(period), "publish_rate_hz": repr(rate_hz), "mode": "realtime",
         "duration_s": repr(duration), "wait_for_subscribers": "[pose]"}, env, logs / "simulator.log")
     processes.append(simulator)
@@ -121,7 +94,7 @@ def measure(duration: float, rate_hz: float, scenario: str, domain_id: int, auto
                 first_pose_s = time.monotonic() - started
     finally:
         for process in processes:
-            _stop(process)
+            stop_node(process)
         node.destroy_node()
         executor.shutdown()
         context.try_shutdown()
