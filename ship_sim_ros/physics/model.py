@@ -182,7 +182,7 @@ def zero_speed_retardation(strip: StripTheory) -> RetardationFunctions:
     radiated fluid's momentum (``forward_speed``), not as kernels: their ``U/ω²`` parts have none.
     """
     added_mass, damping = strip.coefficients(strip.omega, 0.0)
-    return retardation_functions(strip.omega, added_mass, damping, damping_infinity=strip.damping_infinity(0.0))
+    return retardation_functions(strip.omega, added_mass, damping)
 
 
 def wave_frequency_corner(strip: StripTheory) -> float:

@@ -156,8 +156,7 @@ def _extended_damping(omega: np.ndarray, damping_tilde: np.ndarray) -> tuple[np.
 
 def retardation_functions(omega: np.ndarray, added_mass: np.ndarray, damping: np.ndarray, *,
                           damping_infinity: np.ndarray | None = None, horizon: float | None = None,
-                          time_step: float | None = None, decay_threshold: float = 1e-3,
-                          ogilvie_frequencies: np.ndarray | None = None) -> RetardationFunctions:
+                          time_step: float | None = None, decay_threshold: float = 1e-3) -> RetardationFunctions:
     """Retardation functions (2) and A∞ (3) from frequency-domain added mass and damping.
 
     Args:
@@ -169,7 +168,6 @@ def retardation_functions(omega: np.ndarray, added_mass: np.ndarray, damping: np
             bounded to [10, 200] s.
         time_step: fine time grid step [s]; default π/(20 ω_N).
         decay_threshold: the kernels are cut at 1.2 × the last time any exceeds this fraction of the peak.
-        ogilvie_frequencies: (W,) mask of the frequencies over which (3) is averaged (default all ω > 0).
     """
     omega = np.asarray(omega, float)
     added_mass = np.asarray(added_mass, float)
@@ -202,8 +200,6 @@ def retardation_functions(omega: np.ndarray, added_mass: np.ndarray, damping: np
         times, kernels = times[: cut + 1], kernels[: cut + 1].copy()
         kernels[-1] = 0.0  # the kernel is cut at the truncation time
     positive = omega > 0
-    if ogilvie_frequencies is not None:
-        positive = positive & np.asarray(ogilvie_frequencies, bool)
     sine = sine_transform(times, kernels, omega[positive]) / omega[positive][:, None, None]
     # The median over frequencies: at the lowest ones the truncated transform (and, in 2D deep water, the
     # logarithmically growing heave added mass) spoils single estimates, which a mean would carry.
