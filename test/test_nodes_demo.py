@@ -146,3 +146,12 @@ def test_the_simulator_waits_for_a_late_monitor(tmp_path, monkeypatch):
 def test_demo_rejects_a_bad_duration(tmp_path):
     result = run_demo("--duration", "-1", "--out", str(tmp_path), timeout=60)
     assert result.returncode == 2 and result.stderr.strip().startswith("ship-sim demo: error: --duration")
+
+
+@pytest.mark.parametrize("port", ["0", "-1", "70000"])
+def test_demo_rejects_a_bad_foxglove_port_before_starting_any_node(tmp_path, port):
+    result = run_demo("--foxglove", port, "--duration", "1", "--out", str(tmp_path / "out"), timeout=60)
+    assert result.returncode == 2, result.stderr
+    expected = f"ship-sim demo: error: --foxglove: expected a TCP port from 1 to 65535, found {port}"
+    assert result.stderr.strip() == expected
+    assert not (tmp_path / "out").exists()

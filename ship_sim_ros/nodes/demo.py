@@ -421,6 +421,10 @@ def run_from_args(args: argparse.Namespace) -> int:
         print(f"{PROGRAM}: error: --duration: expected a positive number of seconds, found {args.duration}",
               file=sys.stderr)
         return 2
+    if args.foxglove is not None and not 1 <= args.foxglove <= 65535:
+        print(f"{PROGRAM}: error: --foxglove: expected a TCP port from 1 to 65535, found {args.foxglove}",
+              file=sys.stderr)
+        return 2
     try:
         summary = run_demo(args.scenario, args.duration, args.out, args.domain_id, args.foxglove)
     except ConfigError as error:
