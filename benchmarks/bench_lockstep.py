@@ -29,7 +29,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from node_processes import ROOT, node_environment, start_node, stop_node
+from node_processes import ROOT, check_run_arguments, node_environment, start_node, stop_node
 
 DEFAULT_SCENARIO = ROOT / "config" / "scenarios" / "default.yaml"
 _STAMP = r"\[INFO\] \[(\d+\.\d+)\]"
@@ -139,6 +139,9 @@ def main() -> int:
     parser.add_argument("--profile", type=Path, help="write the simulator's cProfile stats of the last run here")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
+    check_run_arguments(parser, args)
+    if not 1 <= args.repeats <= 100:
+        parser.error(f"--repeats: expected 1 to 100, found {args.repeats}")
     scenario = Path(args.scenario).resolve()
     result: dict = {"scenario": str(scenario), "duration_s": args.duration,
                     "lockstep": [run_lockstep(scenario, args.duration, args.domain_id,

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import re
 import sys
@@ -28,7 +29,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from node_processes import ROOT, node_environment, start_node, stop_node
+from node_processes import ROOT, check_run_arguments, node_environment, start_node, stop_node
 
 
 def _rolling_minimum(values: np.ndarray, half_width: int) -> np.ndarray:
@@ -128,6 +129,9 @@ def main() -> int:
     parser.add_argument("--no-autopilot", action="store_true", help="run the simulator alone")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
+    check_run_arguments(parser, args)
+    if not (math.isfinite(args.rate_hz) and 0.0 < args.rate_hz <= 1000.0):
+        parser.error(f"--rate-hz: expected 0 to 1000 Hz, found {args.rate_hz}")
     result = measure(args.duration, args.rate_hz, args.scenario, args.domain_id, not args.no_autopilot)
     if args.json:
         print(json.dumps(result, indent=2))

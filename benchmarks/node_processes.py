@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import argparse
+import math
 import os
 import signal
 import subprocess
@@ -38,3 +40,13 @@ def stop_node(process: subprocess.Popen) -> None:
         except subprocess.TimeoutExpired:
             process.kill()
             process.wait()
+
+
+def check_run_arguments(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """One line and status 2 for a bad ``--duration`` (0 to 1e5 s), ``--domain-id`` (0 to 232) or ``--scenario``."""
+    if not (math.isfinite(args.duration) and 0.0 < args.duration <= 1e5):
+        parser.error(f"--duration: expected 0 to 1e5 s, found {args.duration}")
+    if not 0 <= args.domain_id <= 232:
+        parser.error(f"--domain-id: expected a ROS domain id from 0 to 232, found {args.domain_id}")
+    if not Path(args.scenario).is_file():
+        parser.error(f"--scenario: no such file: {args.scenario}")
