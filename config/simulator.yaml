@@ -16,7 +16,8 @@
     publish_clock: false               # publish /clock after every step (for nodes with use_sim_time)
     world_frame_id: odom               # frame of pose and odom (ENU)
     body_frame_id: base_link           # frame of twist and wrenches (body FLU, origin at G)
-    wait_for_subscribers: []           # topics that need a subscriber before the first step: [pose]; ['*'] = all
+    wait_for_subscribers: []           # topics that need a subscriber before the first step: [pose]; ['*'] = all;
+                                       # TOPIC@NODE = that node's subscription: ['*@recorder']
     duration_s: 0.0                    # stop advancing at this sim time, node stays up; 0 = never
     visual_rate_hz: 2.0                # live view: visual/hull and visual/waves markers per sim second; 0 = off
     visual_wave_size_m: 0.0            # live view: side of the wave square around G [m]; 0 = 2 ship lengths

@@ -93,7 +93,7 @@ def run_to_exit(target: str, domain_id: int, params: dict[str, Any] | None = Non
 class Probe:
     """An rclpy node in the test process, on its own context and domain: subscribe, publish, wait for conditions."""
 
-    def __init__(self, domain_id: int, namespace: str = "/") -> None:
+    def __init__(self, domain_id: int, namespace: str = "/", name: str = "test_probe") -> None:
         import rclpy
         from rclpy.context import Context
         from rclpy.executors import SingleThreadedExecutor
@@ -102,7 +102,7 @@ class Probe:
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
         self.context = Context()
         rclpy.init(context=self.context, domain_id=domain_id, args=[])
-        self.node = rclpy.create_node("test_probe", namespace=namespace, context=self.context)
+        self.node = rclpy.create_node(name, namespace=namespace, context=self.context)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         self.processes: list[NodeProcess] = []

@@ -86,11 +86,11 @@ def assert_log_in_sim_time(bag, duration: float, dt: float) -> None:
             decoded = deserialize_message(message.data, demo._message_class(message.channel.type_name))
             stamps[name].append(ns(decoded.clock) if name == "/clock" else ns(decoded.header.stamp))
     assert "/clock" in log_times, sorted(log_times)
-    assert demo.WATCH_TOPIC not in log_times  # the demo's watch on the run is not recorded
     assert log_times["/clock"] == stamps["/clock"] == steps
     assert log_times["pose"] == stamps["pose"] == steps
     for name in ("heading", "wave/elevation", "rudder/angle", "tf"):
         assert log_times[name] == steps, name
+    assert log_times["sim/step_cost_s"] == steps[1:]  # the cost of each step, with the state it reached
 
 
 def test_demo_watches_a_run_that_is_over_at_once(tmp_path):
@@ -113,8 +113,8 @@ def test_demo_watches_a_run_that_is_over_at_once(tmp_path):
 def test_the_simulator_waits_for_a_late_monitor(tmp_path, monkeypatch):
     """However late the demo's monitor subscribes, the simulator does not step before it is there.
 
-    The monitor here subscribes only once the simulator says it is waiting for a subscriber of the monitor's watch
-    topic (it would have started by then otherwise). A simulator that did not wait for it finishes the run unseen,
+    The monitor here subscribes only once the simulator says it is waiting for the monitor's clock subscription
+    (it would have started by then otherwise). A simulator that did not wait for it finishes the run unseen,
     which this test reports at once.
     """
     out = tmp_path / "late"
@@ -124,7 +124,8 @@ def test_the_simulator_waits_for_a_late_monitor(tmp_path, monkeypatch):
         text = simulator_log.read_text() if simulator_log.exists() else ""
         if "reached duration_s" in text:
             return "finished"
-        waiting = [line for line in text.splitlines() if "waiting for" in line and f"/{demo.WATCH_TOPIC}" in line]
+        waiting = [line for line in text.splitlines()
+                   if "waiting for" in line and f"/{demo.MONITOR_NODE} on {demo.CLOCK_TOPIC}" in line]
         return "waiting" if waiting else None
 
     class LateMonitor(demo._ClockMonitor):

@@ -32,8 +32,8 @@ BARGE = DATA / "nodes_barge_5dof.yaml"
 def probe_factory():
     probes: list[Probe] = []
 
-    def make(domain_id: int, namespace: str = "/") -> Probe:
-        probes.append(Probe(domain_id, namespace))
+    def make(domain_id: int, namespace: str = "/", name: str = "test_probe") -> Probe:
+        probes.append(Probe(domain_id, namespace, name))
         return probes[-1]
 
     yield make
@@ -471,3 +471,38 @@ def test_pause_and_reset_in_lockstep(probe_factory, tmp_path):
     assert stamps()[first:first + 11] == list(range(0, 220_000_000, 20_000_000))
     assert probe.stop_all()["simulator"] == 0
     assert re.search(r"lockstep timeouts 0, .*resets 1, pauses 1", sim.output()), sim.output()[-2000:]
+
+
+def test_a_named_subscriber_is_waited_for_whoever_else_subscribes_first(tmp_path, probe_factory):
+    """``wait_for_subscribers: [TOPIC@NODE]``: a subscription by another node (a live viewer's) does not start the
+    run; the named node, subscribed late, gets the run from its first state. (The demo's recorder, with a Foxglove
+    bridge beside it, lost the first half-second of a run when any subscriber started it.)"""
+    from geometry_msgs.msg import PoseStamped
+
+    domain = reserve_domain_id()
+    ns = "/named_wait"
+    viewer = probe_factory(domain, ns)
+    seen_by_viewer = viewer.subscribe(f"{ns}/pose", PoseStamped)
+    simulator = viewer.start(NodeProcess(SIMULATOR, tmp_path, domain, ns, {
+        "scenario": str(BARGE), "mode": "fast", "duration_s": 0.2, "wait_for_subscribers": ["pose@late_recorder"]}))
+    waiting = f"waiting for {ns}/late_recorder on {ns}/pose"
+    viewer.wait_for(lambda: waiting in simulator.output() or "reached duration_s" in simulator.output(), 60.0,
+                    "the simulator to say that it waits for late_recorder (or to finish without it)")
+    assert waiting in simulator.output() and seen_by_viewer == [], simulator.output()
+    recorder = probe_factory(domain, ns, name="late_recorder")
+    recorded = recorder.subscribe(f"{ns}/pose", PoseStamped)
+    recorder.wait_for(lambda: recorded and stamp_ns(recorded[-1].header.stamp) == 200_000_000, 60.0,
+                      "the pose at t = 0.2 s", others=[viewer])
+    assert [stamp_ns(p.header.stamp) for p in recorded] == [k * 20_000_000 for k in range(11)]
+    assert viewer.stop_all()["simulator"] == 0
+
+
+@pytest.mark.parametrize("entry", ["bad name", "pose@bad node", "pose@x@y"])
+def test_rejects_a_wait_entry_that_is_no_ros_name(tmp_path, entry):
+    result = subprocess.run([sys.executable, "-m", SIMULATOR, *ros_arguments(None, {
+        "scenario": str(BARGE), "wait_for_subscribers": [entry]})], stdin=subprocess.DEVNULL, capture_output=True,
+        text=True, cwd=ROOT, env=ros_environment(reserve_domain_id()), timeout=120)
+    assert result.returncode == 2, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("simulator: error: parameter 'wait_for_subscribers'"), lines
+    assert repr(entry) in lines[0]

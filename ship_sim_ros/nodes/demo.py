@@ -10,7 +10,8 @@ and the recorder last, so that the recorder finalizes its MCAP file.
 The log runs on sim time: the simulator publishes ``/clock`` and the recorder, with ``log_time: header``, logs each
 message at its header stamp (the latest /clock for messages without one, the Float64 topics), so Foxglove's
 timeline, its 3D panel (/tf, stamped like the poses) and its plots agree, from 0 to ``--duration`` s. The log has
-every topic of the simulator but ``sim/step_cost_s`` (the demo's watch on the run, see :class:`_ClockMonitor`).
+every topic of the simulator from its first state (the simulator waits for the recorder, see :class:`_ClockMonitor`)
+but the live view's markers.
 
 The summary is read back from the MCAP file (:func:`ship_sim_ros.recording.reader.iter_messages`, messages
 deserialized with rclpy): maximum roll, mean and maximum heading error, maximum rudder angle; and a PNG time series
@@ -47,9 +48,12 @@ lock on its id (a file in the temporary folder), so that two demos on one machin
 DOMAIN_LOCKS = Path(tempfile.gettempdir()) / "ship_sim_ros_demo_domains"
 CLOCK_TOPIC = "/clock"
 """The simulator's clock, recorded (the log's times for messages without a header) and watched by the demo."""
-WATCH_TOPIC = "sim/step_cost_s"
-"""The simulator's topic that only the demo's monitor subscribes to (the recorder leaves it out), so that the
-simulator's first step waits for the monitor (see _ClockMonitor)."""
+MONITOR_NODE = "demo_monitor"
+"""The name of the demo's watch on the run (see _ClockMonitor), a node in the demo's process."""
+START_GATE = ["*@recorder", f"{CLOCK_TOPIC}@recorder", f"{CLOCK_TOPIC}@{MONITOR_NODE}"]
+"""The simulator's ``wait_for_subscribers`` in the demo: the recorder on every topic the simulator publishes, and
+the recorder and the monitor on the clock, each by name, so that a live viewer subscribed first cannot stand in for
+them."""
 STARTUP_TIMEOUT_S = 60.0
 STOP_TIMEOUT_S = 15.0
 
@@ -215,16 +219,13 @@ class _Nodes:
 class _ClockMonitor:
     """The demo's watch on the run: an rclpy node in this process, on the simulator's ``/clock``.
 
-    It is created before the nodes start, and the simulator holds its first step until every topic it publishes in
-    the namespace has a subscriber and every subscriber it knows of is matched (``wait_for_subscribers: ['*']``).
-    The monitor subscribes to the clock, then to :data:`WATCH_TOPIC`, which the recorder is told not to record: the
-    monitor is that topic's only subscriber, so the simulator cannot start before it knows the monitor's watch, and
-    by then it knows the monitor's clock subscription too (discovery reports a participant's subscriptions in the
-    order they were made) and waits until it is matched. So the monitor sees every step, however late discovery
-    finds it. (Discovery between processes that start together can take more than 3 s, the participants'
+    It is created before the nodes start, and the simulator holds its first step until the ROS graph shows the
+    monitor's clock subscription and the recorder's subscriptions on the clock and on every topic the simulator
+    publishes, by node name (:data:`START_GATE`), and they are matched. So the monitor and the recorder see every
+    step, however late discovery finds them, and whatever else subscribes first (the Foxglove bridge of a live
+    view). (Discovery between processes that start together can take more than 3 s, the participants'
     announcement period; a run in lockstep is over in about a second, so a monitor the simulator did not wait for
-    could miss all of it.) The recorder's clock subscription is made before its other subscriptions for the same
-    reason.
+    could miss all of it.)
     """
 
     def __init__(self, domain_id: int, namespace: str, discovery_range: str) -> None:
@@ -236,7 +237,7 @@ class _ClockMonitor:
         self.context = Context()
         rclpy.init(context=self.context, domain_id=domain_id, args=[])
         try:
-            self.node = rclpy.create_node("demo_monitor", namespace=namespace, context=self.context)
+            self.node = rclpy.create_node(MONITOR_NODE, namespace=namespace, context=self.context)
             self.executor = SingleThreadedExecutor(context=self.context)
             self.executor.add_node(self.node)
             self.sim_time = -1.0
@@ -246,14 +247,12 @@ class _ClockMonitor:
             raise
 
     def subscribe(self) -> None:
-        """Subscribe to the clock, then to the watch topic (both reliable, as the simulator publishes them)."""
+        """Subscribe to the clock (reliable, as the simulator publishes it)."""
         from rclpy.qos import QoSProfile, ReliabilityPolicy
         from rosgraph_msgs.msg import Clock
-        from std_msgs.msg import Float64
 
         reliable = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
         self.node.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, reliable)
-        self.node.create_subscription(Float64, WATCH_TOPIC, lambda _message: None, reliable)  # the start gate
 
     def _on_clock(self, msg: Any) -> None:
         self.sim_time = max(self.sim_time, msg.clock.sec + msg.clock.nanosec * 1e-9)
@@ -345,10 +344,9 @@ def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id:
     try:
         # The recorder logs in sim time from the messages themselves (log_time header: header stamps, else the
         # latest /clock), not with use_sim_time, whose discovery would wait for a clock that the simulator only
-        # publishes once the recorder has subscribed. It leaves the watch topic to the monitor, whose subscription
-        # is the one the simulator's start waits for.
+        # publishes once the recorder has subscribed. It leaves out the live view's markers (large and redrawn).
         recorder_args = [*common, "--params-file", str(config / "recorder.yaml"), "-p", f"output:={bag}",
-                         "-p", "log_time:=header", "-p", f"exclude_topics:=[{WATCH_TOPIC}, visual/hull, visual/waves]"]
+                         "-p", "log_time:=header", "-p", "exclude_topics:=[visual/hull, visual/waves]"]
         ship_file = _ship_file_of(scenario_path)
         if ship_file is not None:
             recorder_args += ["-p", f"hull.ship_file:={ship_file}"]
@@ -371,7 +369,7 @@ def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id:
                                   "-p", f"visual_rate_hz:={0.0 if foxglove_port is None else 2.0}",
                                   "-p", "lockstep:=true", "-p", "publish_clock:=true",
                                   "-p", f"duration_s:={duration!r}",
-                                  "-p", "wait_for_subscribers:=['*']"])
+                                  "-p", f"wait_for_subscribers:={START_GATE!r}"])
         monitor.wait_for_sim_time(duration, nodes, STARTUP_TIMEOUT_S + 5.0 * duration)
     except BaseException:
         nodes.stop_all()

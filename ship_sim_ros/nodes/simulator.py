@@ -129,8 +129,8 @@ PARAMETERS: tuple[Param, ...] = (
     Param("world_frame_id", "str", "odom", "frame of pose and odom (ENU)"),
     Param("body_frame_id", "str", "base_link", "frame of twist and wrenches (body FLU, origin at G)"),
     Param("wait_for_subscribers", "str_list", [], "topics that need a subscriber before the first step (e.g. "
-          "pose; '*' = every topic published in the namespace, for a recorder); lockstep also waits for a "
-          "controller"),
+          "pose; '*' = every topic published in the namespace); TOPIC@NODE needs that node's subscription (e.g. "
+          "'*@recorder', which no other subscriber stands in for); lockstep also waits for a controller"),
     Param("duration_s", "float", 0.0, "stop advancing at this sim time and keep the node up; 0 = never [s]",
           minimum=0.0),
 )
@@ -668,41 +668,39 @@ class _Loop:
             while time.monotonic() < deadline:
                 pass
 
-    def expand_topics(self, patterns: list[str], published: list[str]) -> list[str]:
-        """Fully qualified names of ``patterns``: plain names resolve in the node's namespace; a glob (``*``,
-        ``wrench/*``) stands for every topic the simulator publishes in its namespace whose relative name matches."""
+    def subscribed(self, node_name: str | None, topic: str) -> bool:
+        """Whether the ROS graph shows a subscription on ``topic`` (by ``node_name``, fully qualified, if given)."""
         node = self.s.node
-        prefix = node.get_namespace().rstrip("/") + "/"
-        names: list[str] = []
-        for pattern in patterns:
-            if any(c in pattern for c in "*?["):
-                names += [t for t in published
-                          if t.startswith(prefix) and fnmatch.fnmatchcase(t[len(prefix):], pattern)]
-            else:
-                names.append(node.resolve_topic_name(pattern))
-        return list(dict.fromkeys(names))
+        if node_name is None:
+            return node.count_subscribers(topic) > 0
+        return any(f"{info.node_namespace.rstrip('/')}/{info.node_name}" == node_name
+                   for info in node.get_subscriptions_info_by_topic(topic))
 
     def wait_for_start(self) -> bool:
         """Before the first state: wait for the lockstep controller and the ``wait_for_subscribers`` topics.
 
         Lockstep needs a publisher on ``rudder/command`` or ``rudder/command_stamped``; each topic of
-        ``wait_for_subscribers`` needs a subscriber. Then every subscription the ROS graph shows on the simulator's
-        topics must be matched by its publisher (for at most :data:`MATCH_GRACE_S`, in case of incompatible QoS),
-        so that the controller, a recorder or a test probe that is already up sees the first state.
+        ``wait_for_subscribers`` needs a subscriber, or, as ``TOPIC@NODE``, that node's subscription (where
+        another node, such as a live viewer, subscribes to a topic too, only the named one is waited for: the
+        recorder of a log that must start at the first state). Then every subscription the ROS graph shows on the
+        simulator's topics must be matched by its publisher (for at most :data:`MATCH_GRACE_S`, in case of
+        incompatible QoS), so that the controller, a recorder or a test probe that is already up sees the first
+        state.
         """
         s = self.s
         node = s.node
         publishers = [p for p in (s.pub_pose, s.pub_twist, s.pub_odom, s.pub_heading, s.pub_elevation,
                                   s.pub_relative_direction, s.pub_encounter, s.pub_rudder, s.pub_clock, s.pub_rtf,
                                   s.pub_step_cost, *s.pub_wrench.values()) if p is not None]
-        wanted = self.expand_topics(s.values["wait_for_subscribers"], [p.topic_name for p in publishers])
+        wanted = expand_subscriptions(node, s.values["wait_for_subscribers"], [p.topic_name for p in publishers])
         if not s.lockstep_enabled and not wanted:
             return True
         started = time.monotonic()
         last_note = started
         ready_since: float | None = None
         while not self.signals.requested:
-            missing = [name for name in wanted if node.count_subscribers(name) == 0]
+            missing = [topic if who is None else f"{who} on {topic}" for who, topic in wanted
+                       if not self.subscribed(who, topic)]
             if s.lockstep_enabled and not (node.count_publishers(s.sub_command.topic_name)
                                            + node.count_publishers(s.sub_command_stamped.topic_name)):
                 missing.append(f"a controller on {s.sub_command.topic_name} or {s.sub_command_stamped.topic_name}")
@@ -826,10 +824,41 @@ class _Loop:
         s.publish_state()
 
 
+def expand_subscriptions(node: Any, entries: list[str], published: list[str]) -> list[tuple[str | None, str]]:
+    """``wait_for_subscribers`` as (node, topic) pairs, fully qualified; ParameterError for an entry not a ROS name.
+
+    ``PATTERN`` gives (None, topic): any subscriber; ``PATTERN@NODE`` gives (node, topic): a subscription by that
+    node (a node name resolves in the simulator's namespace, as a topic name does; ``@``, which no ROS name holds,
+    needs no quotes in YAML). A plain name resolves in the node's namespace; a glob (``*``, ``wrench/*``) stands for
+    every topic of ``published`` in the namespace whose relative name matches.
+    """
+    from rclpy.validate_full_topic_name import validate_full_topic_name
+
+    namespace = node.get_namespace().rstrip("/")
+    pairs: list[tuple[str | None, str]] = []
+    for entry in entries:
+        pattern, _, who = entry.partition("@")
+        node_name = None if not who else who if who.startswith("/") else f"{namespace}/{who}"
+        try:
+            if node_name is not None:
+                validate_full_topic_name(node_name)  # a node's full name follows a topic's rules
+            if any(c in pattern for c in "*?["):
+                topics = [t for t in published if t.startswith(namespace + "/")
+                          and fnmatch.fnmatchcase(t[len(namespace) + 1:], pattern)]
+            else:
+                topics = [node.resolve_topic_name(pattern)]
+        except Exception as error:  # rclpy's name checks raise their own exception types
+            raise ParameterError(f"parameter 'wait_for_subscribers': expected TOPIC or TOPIC@NODE entries with valid "
+                                 f"ROS names, got {entry!r} ({str(error).split(',')[0]})") from None
+        pairs += [(node_name, topic) for topic in topics]
+    return list(dict.fromkeys(pairs))
+
+
 def build_simulator(node: Any) -> SimulatorNode:
     """Read the parameters of ``node``, build the scenario's simulation and the node's topics."""
     values = declare_parameters(node, PARAMETERS, runtime_changes=True)
     warn_unknown_parameters(node, PARAMETERS)
+    expand_subscriptions(node, values["wait_for_subscribers"], [])  # the names checked before the model is built
     from ..scenario import build_simulation, load_scenario  # scipy: imported once the parameters are known good
 
     scenario_path = resolve_config_path(values["scenario"])
