@@ -506,3 +506,32 @@ def test_rejects_a_wait_entry_that_is_no_ros_name(tmp_path, entry):
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("simulator: error: parameter 'wait_for_subscribers'"), lines
     assert repr(entry) in lines[0]
+
+
+def test_a_poll_that_takes_a_command_does_not_wait_for_another():
+    """The lockstep command for a state often arrives while the simulator still publishes that state; a poll that
+    took it must return at once, not wait on until the executor's next turn (the demo's loop ran at 5x instead of
+    14x real time). A poll that took nothing waits, at most ``timeout``, for one."""
+    from ship_sim_ros.nodes.node_support import ServiceSlot
+    from ship_sim_ros.nodes.simulator import _Loop
+
+    class Commands:
+        def __init__(self, waiting: int) -> None:
+            self.waiting, self.waits = waiting, []
+
+        def take(self) -> int:
+            taken, self.waiting = self.waiting, 0
+            return taken
+
+        def wait(self, timeout: float) -> bool:
+            self.waits.append(timeout)
+            return False
+
+    loop = _Loop.__new__(_Loop)
+    loop.service = ServiceSlot(3600.0)
+    loop.service.take()  # the executor's turn is an hour away: it plays no part
+    for waiting, expected_waits in ((1, 0), (0, 1)):
+        loop.commands = Commands(waiting)
+        loop.poll(0.5)
+        assert len(loop.commands.waits) == expected_waits
+    assert loop.commands.waits[0] == pytest.approx(0.5)

@@ -634,12 +634,16 @@ class _Loop:
         self.service = ServiceSlot(SERVICE_INTERVAL_S)
 
     def poll(self, timeout: float) -> None:
-        """The rudder commands waiting now, the executor when its turn is due (:data:`SERVICE_INTERVAL_S`), then
-        a wait of at most ``timeout`` for a command (cut short by the executor's next turn)."""
+        """The rudder commands waiting now, the executor when its turn is due (:data:`SERVICE_INTERVAL_S`); if no
+        command was waiting, a wait of at most ``timeout`` for one (cut short by the executor's next turn).
+
+        A command taken ends the poll: the lockstep command for a state often arrives while the simulator still
+        publishes that state (to a recorder), and a wait after it lasted until the executor's next turn, up to
+        :data:`SERVICE_INTERVAL_S` a step (the demo's closed loop ran 5x real time instead of 20x).
+        """
         if self.service.due():
             self.executor.spin_once(timeout_sec=0.0)
-        self.commands.take()
-        if timeout > 0.0 and self.commands.wait(min(timeout, self.service.left())):
+        if self.commands.take() == 0 and timeout > 0.0 and self.commands.wait(min(timeout, self.service.left())):
             self.commands.take()
 
     def spin_for(self, seconds: float) -> None:
