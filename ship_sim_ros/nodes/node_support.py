@@ -254,6 +254,14 @@ class SubscriptionWaiter:
 
     def wait(self, timeout_s: float) -> bool:
         """Block until a message is waiting on one of the subscriptions, or ``timeout_s``; True if one is."""
+        return bool(self.wait_ready(timeout_s))
+
+    def wait_ready(self, timeout_s: float) -> list[Any]:
+        """Block until a message is waiting on one of the subscriptions, or ``timeout_s``; the ones with messages
+        waiting (none after a timeout)."""
+        if not self.subscriptions:  # rcl refuses to wait on an empty wait set
+            time.sleep(max(0.0, timeout_s))
+            return []
         with ExitStack() as stack:
             stack.enter_context(self.context.handle)
             for sub in self.subscriptions:
@@ -262,7 +270,8 @@ class SubscriptionWaiter:
             for sub in self.subscriptions:
                 self.wait_set.add_subscription(sub.handle)
             self.wait_set.wait(max(0, int(timeout_s * 1e9)))
-            return bool(self.wait_set.get_ready_entities("subscription"))
+            ready = set(self.wait_set.get_ready_entities("subscription"))
+            return [sub for sub in self.subscriptions if sub.handle.pointer in ready]
 
 
 class ServiceSlot:

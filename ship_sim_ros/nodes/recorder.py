@@ -72,11 +72,22 @@ from ..recording.visuals import (
     tf_message,
 )
 from ..recording.writer import BagStatistics, McapBagWriter, TopicInfo
-from .node_support import Param, ParameterError, ShutdownSignals, declare_parameters, run_main, warn_unknown_parameters
+from .node_support import (
+    Param,
+    ParameterError,
+    ServiceSlot,
+    ShutdownSignals,
+    SubscriptionWaiter,
+    declare_parameters,
+    run_main,
+    warn_unknown_parameters,
+)
 
 __all__ = ["PARAMETERS", "Recorder", "main"]
 
 PROGRAM = "recorder"
+EXECUTOR_TURN_S = 0.05
+"""How often the recorder's loop hands rclpy's executor a turn (timers, parameter services) [s]."""
 ALWAYS_EXCLUDED = ("/rosout", "/parameter_events")
 CLOCK_TOPIC = "/clock"
 CLOCK_TYPE = "rosgraph_msgs/msg/Clock"
@@ -439,16 +450,22 @@ class Recorder:
             self.last_marker_ns = log_time
 
     def take_pending(self, limit: int = 1000) -> int:
-        """Take up to ``limit`` queued messages per topic straight from the subscriptions; returns how many.
+        """Take up to ``limit`` queued messages per topic straight from the subscriptions; returns how many."""
+        return self.take_ready([entry.subscription for entry in self.recorded.values()], limit)
 
-        In a burst this skips the executor's wait-set round trip per message, which costs more than writing
-        the message; the executor still delivers the first message of each wake-up and runs the timers.
-        """
-        taken = self.take_clock()  # the clock first: the times of what follows may depend on it
+    def take_ready(self, subscriptions: Sequence[Any], limit: int = 1000) -> int:
+        """Take up to ``limit`` queued messages from each of ``subscriptions`` (of :attr:`recorded`), the clock
+        first (the times of what follows may depend on it); returns how many."""
+        ready = {id(subscription) for subscription in subscriptions}
+        taken = self.take_clock()
         for topic, entry in list(self.recorded.items()):
-            if topic != self.clock_topic:
+            if topic != self.clock_topic and id(entry.subscription) in ready:
                 taken += self._take(topic, entry, limit)
         return taken
+
+    def subscriptions(self) -> tuple[Any, ...]:
+        """The subscriptions of the topics recorded, for a wait set (they change as topics are discovered)."""
+        return tuple(entry.subscription for entry in self.recorded.values())
 
     def _take(self, topic: str, entry: Subscribed, limit: int) -> int:
         subscription = entry.subscription
@@ -498,9 +515,18 @@ def _run(args: list[str]) -> int:
         recorder = Recorder(node, settings)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
+        # The messages are waited for on a wait set of the recorded subscriptions and taken in bursts, not one per
+        # executor turn: rclpy's spin_once costs more than writing the message (the demo's recorder spent 57 % of
+        # its time in it, at 20 messages a step). The executor gets a turn every EXECUTOR_TURN_S for the timers
+        # (discovery, flush) and the parameter services.
+        waiter, watched, turn = None, None, ServiceSlot(EXECUTOR_TURN_S)
         while not signals.requested and rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
-            recorder.take_pending()
+            if recorder.subscriptions() != watched:
+                watched = recorder.subscriptions()
+                waiter = SubscriptionWaiter(node.context, watched)
+            recorder.take_ready(waiter.wait_ready(EXECUTOR_TURN_S))
+            if turn.due():
+                executor.spin_once(timeout_sec=0.0)
         # Take what is still queued in the subscriptions before closing the file: spin until a few rounds in a
         # row bring no message (or the drain timeout passes).
         deadline, idle_rounds = time.monotonic() + settings["drain_timeout_s"], 0
