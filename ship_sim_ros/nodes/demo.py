@@ -54,6 +54,8 @@ START_GATE = ["*@recorder", f"{CLOCK_TOPIC}@recorder", f"{CLOCK_TOPIC}@{MONITOR_
 """The simulator's ``wait_for_subscribers`` in the demo: the recorder on every topic the simulator publishes, and
 the recorder and the monitor on the clock, each by name, so that a live viewer subscribed first cannot stand in for
 them."""
+MONITOR_POLL_S = 0.05
+"""How often the demo's monitor looks at the clock [s] (it keeps the latest ten)."""
 STARTUP_TIMEOUT_S = 60.0
 STOP_TIMEOUT_S = 15.0
 
@@ -231,15 +233,12 @@ class _ClockMonitor:
     def __init__(self, domain_id: int, namespace: str, discovery_range: str) -> None:
         import rclpy
         from rclpy.context import Context
-        from rclpy.executors import SingleThreadedExecutor
 
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = discovery_range
         self.context = Context()
         rclpy.init(context=self.context, domain_id=domain_id, args=[])
         try:
             self.node = rclpy.create_node(MONITOR_NODE, namespace=namespace, context=self.context)
-            self.executor = SingleThreadedExecutor(context=self.context)
-            self.executor.add_node(self.node)
             self.sim_time = -1.0
             self.subscribe()
         except BaseException:
@@ -252,13 +251,16 @@ class _ClockMonitor:
         from rosgraph_msgs.msg import Clock
 
         reliable = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-        self.node.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, reliable)
+        self.clock = self.node.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, reliable)
 
     def _on_clock(self, msg: Any) -> None:
         self.sim_time = max(self.sim_time, msg.clock.sec + msg.clock.nanosec * 1e-9)
 
     def wait_for_sim_time(self, duration: float, nodes: _Nodes, timeout: float) -> None:
-        """Spin until the clock reaches ``duration``; DemoError if a node exits or ``timeout`` s pass first."""
+        """Wait until the clock reaches ``duration``; DemoError if a node exits or ``timeout`` s pass first."""
+        from .node_support import SubscriptionWaiter
+
+        clocks = SubscriptionWaiter(self.context, [self.clock])
         end = time.monotonic() + timeout
         while self.sim_time < duration - 1e-6:
             failure = nodes.failed()
@@ -267,10 +269,12 @@ class _ClockMonitor:
             if time.monotonic() > end:
                 raise DemoError(f"the simulation reached only t = {max(self.sim_time, 0.0):.2f} s of {duration:g} s "
                                 f"in {timeout:g} s of wall time")
-            self.executor.spin_once(timeout_sec=0.1)
+            # The clocks that came meanwhile, taken at a few hertz: a turn of the executor for each of them (a
+            # step each) took more CPU than the recorder, on the cores that the closed loop runs on.
+            time.sleep(MONITOR_POLL_S)
+            clocks.take()
 
     def close(self) -> None:
-        self.executor.shutdown()
         self.node.destroy_node()
         self.context.try_shutdown()
 
