@@ -7,7 +7,8 @@ by Python) is compared with its sim-time stamp:
 
 - *interval jitter*: |Δ reception − period| between consecutive poses;
 - *lateness*: reception time minus the ideal schedule ``t_origin + stamp``, the origin being the earliest
-  reception within ±1 s (so that a schedule restart moves it);
+  reception within ±1 s (so that a schedule restart moves it); the same *at publication*, from the DDS source
+  timestamps (the simulator's pacing alone), and the *delivery* time from source timestamp to reception;
 - *missed deadlines*: poses later than one period behind the schedule, and the simulator's own count (a step that
   finished more than one step's wall time late), with its schedule restarts (more than 0.5 s behind);
 - *start-up*: from starting the simulator process to the first pose received (imports, model build from the
@@ -63,11 +64,12 @@ def measure(duration: float, rate_hz: float, scenario: str, domain_id: int, auto
     node = rclpy.create_node("bench_jitter", context=context)
     executor = SingleThreadedExecutor(context=context)
     executor.add_node(node)
-    received: list[tuple[int, int]] = []
+    received: list[tuple[int, int, int]] = []
 
     def on_pose(msg: PoseStamped, info: dict) -> None:
         stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
-        received.append((stamp, int(info.get("received_timestamp") or time.time_ns())))
+        arrival = int(info.get("received_timestamp") or time.time_ns())
+        received.append((stamp, arrival, int(info.get("source_timestamp") or arrival)))
 
     node.create_subscription(PoseStamped, "pose", on_pose, QoSProfile(depth=1000,
                                                                       reliability=ReliabilityPolicy.RELIABLE))
@@ -100,11 +102,16 @@ def measure(duration: float, rate_hz: float, scenario: str, domain_id: int, auto
         executor.shutdown()
         context.try_shutdown()
     log = (logs / "simulator.log").read_text()
-    stamps = np.array([s for s, _ in received], dtype=np.int64)
-    arrivals = np.array([r for _, r in received], dtype=np.int64)
+    stamps = np.array([s for s, _, _ in received], dtype=np.int64)
+    arrivals = np.array([r for _, r, _ in received], dtype=np.int64)
+    sent = np.array([t for _, _, t in received], dtype=np.int64)
     intervals = np.diff(arrivals) * 1e-9
-    offsets = ((arrivals - arrivals[0]) - (stamps - stamps[0])) * 1e-9
-    lateness = offsets - _rolling_minimum(offsets, int(round(rate_hz)))
+
+    def late(times: np.ndarray) -> np.ndarray:
+        offsets = ((times - times[0]) - (stamps - stamps[0])) * 1e-9
+        return offsets - _rolling_minimum(offsets, int(round(rate_hz)))
+
+    lateness = late(arrivals)
     built = re.search(r"model built in ([\d.]+) s", log)
     internal = re.search(r"missed deadlines (\d+), schedule restarts (\d+)", log)
     return {
@@ -112,6 +119,8 @@ def measure(duration: float, rate_hz: float, scenario: str, domain_id: int, auto
         "poses": int(stamps.size), "gaps": int(np.count_nonzero(np.diff(stamps) != round(period * 1e9))),
         "interval_jitter": percentiles(np.abs(intervals - period)),
         "lateness": percentiles(lateness),
+        "lateness_at_publication": percentiles(late(sent)),
+        "delivery": percentiles((arrivals - sent) * 1e-9),
         "late_by_more_than_a_period": int(np.count_nonzero(lateness > period)),
         "simulator_missed_deadlines": int(internal.group(1)) if internal else None,
         "simulator_schedule_restarts": int(internal.group(2)) if internal else None,
@@ -139,9 +148,9 @@ def main() -> int:
     print(f"simulator at {result['rate_hz']:g} Hz in real time for {result['duration_s']:g} s "
           f"({Path(result['scenario']).name}{', with the autopilot' if result['autopilot'] else ''}):")
     print(f"  poses received {result['poses']}, gaps {result['gaps']}")
-    for key in ("interval_jitter", "lateness"):
+    for key in ("interval_jitter", "lateness", "lateness_at_publication", "delivery"):
         stats = result[key]
-        print(f"  {key.replace('_', ' '):16s} p50 {stats['p50_ms']:.3f} ms, p99 {stats['p99_ms']:.3f} ms, "
+        print(f"  {key.replace('_', ' '):23s} p50 {stats['p50_ms']:.3f} ms, p99 {stats['p99_ms']:.3f} ms, "
               f"max {stats['max_ms']:.3f} ms")
     print(f"  missed deadlines: {result['late_by_more_than_a_period']} poses more than a period late; simulator's "
           f"count {result['simulator_missed_deadlines']}, schedule restarts {result['simulator_schedule_restarts']}")
