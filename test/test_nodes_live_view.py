@@ -53,6 +53,50 @@ def test_wave_grid_is_snapped_square_around_centre():
     assert colors[0, 2] < colors[1, 2] < colors[2, 2]
 
 
+def test_wave_marker_vertices_lie_on_the_incident_wave_surface():
+    """The wave marker as sent (its serialized bytes, decoded by rclpy): every vertex on the scenario's incident
+    wave at the marker's time, coloured by its elevation, two triangles a cell; the stamp is the state's."""
+    pytest.importorskip("visualization_msgs")
+    from ship_sim_ros.nodes.live_view import LiveView
+    from ship_sim_ros.scenario import build_simulation, load_scenario
+
+    class Publisher:
+        def __init__(self) -> None:
+            self.sent: list = []
+
+        def get_subscription_count(self) -> int:
+            return 1
+
+        def publish(self, message) -> None:
+            self.sent.append(message)
+
+    class Node:
+        def create_publisher(self, *_args) -> Publisher:
+            return Publisher()
+
+    run = build_simulation(load_scenario(BARGE))
+    view = LiveView(Node(), {"visual_rate_hz": 2.0, "visual_wave_size_m": 60.0, "visual_wave_resolution": 9,
+                             "body_frame_id": "base_link", "world_frame_id": "odom"}, run)
+    sim = run.simulation
+    for _ in range(3):
+        sim.step()
+    view.publish(sim)
+    marker = view.waves_message()
+    assert view.pub_waves.sent and bytes(view.pub_waves.sent[-1]) == bytes(view.waves_cdr)
+    t = float(sim.t)
+    assert marker.header.stamp.sec * 1e9 + marker.header.stamp.nanosec == round(t * 1e9)
+    assert marker.header.frame_id == "odom" and len(marker.points) == len(marker.colors) == 6 * 8 * 8
+    gx, gy = wave_grid(float(sim.state[0]), float(sim.state[1]), 60.0, 9)
+    zeta = np.asarray(run.waves.elevation(gx, gy, t))
+    xyz = np.array([[q.x, q.y, q.z] for q in marker.points])
+    expected = np.stack([gx.ravel(), gy.ravel(), zeta.ravel()], axis=1)[grid_triangles(9)]
+    assert np.array_equal(xyz, expected)
+    assert np.ptp(xyz[:, 2]) > 0.01  # a regular sea: the surface is not flat
+    rgba = np.array([[c.r, c.g, c.b, c.a] for c in marker.colors])
+    colours = elevation_colors(zeta, max(0.1, float(np.abs(zeta).max()))).reshape(-1, 4)[grid_triangles(9)]
+    assert np.allclose(rgba, colours, atol=1e-6)
+
+
 @pytest.mark.parametrize("name, value", [("visual_rate_hz", "-1.0"), ("visual_wave_resolution", "1"),
                                          ("visual_wave_size_m", "nan")])
 def test_bad_visual_parameter_is_one_line_status_2(name, value):

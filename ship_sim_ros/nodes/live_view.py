@@ -120,11 +120,20 @@ class LiveView:
         waves.scale.x = waves.scale.y = waves.scale.z = 1.0
         waves.color = ColorRGBA(r=WATERLINE_COLOR[0], g=WATERLINE_COLOR[1], b=WATERLINE_COLOR[2], a=0.85)
         self.waves = waves
-        self.grid_points = [Point() for _ in range(self.resolution ** 2)]
-        self.grid_colors = [ColorRGBA() for _ in range(self.resolution ** 2)]
         self.triangles = grid_triangles(self.resolution)
-        waves.points = [self.grid_points[k] for k in self.triangles]
-        waves.colors = [self.grid_colors[k] for k in self.triangles]
+        # Serialized once with marker values in the vertices; each publication writes its stamp, the vertices
+        # (float64 x, y, z) and their colours (float32 r, g, b, a) into the bytes where those values lie. rclpy's
+        # conversion of 6 (n - 1)² Point and ColorRGBA objects took 23 ms a marker at n = 40.
+        count = self.triangles.size
+        marked_points = np.arange(3 * count, dtype=np.float64).reshape(count, 3) + 0.5
+        marked_colors = (np.arange(4 * count, dtype=np.float32).reshape(count, 4) + 0.25) / np.float32(4 * count)
+        waves.points = [Point(x=float(x), y=float(y), z=float(z)) for x, y, z in marked_points]
+        waves.colors = [ColorRGBA(r=float(r), g=float(g), b=float(b_), a=float(a_)) for r, g, b_, a_ in marked_colors]
+        self.waves_cdr = bytearray(serialize_message(waves))
+        self.points_at = _unique_offset(self.waves_cdr, marked_points.tobytes(), "visual/waves points")
+        self.colors_at = _unique_offset(self.waves_cdr, marked_colors.tobytes(), "visual/waves colors")
+        self.waves_points = np.frombuffer(self.waves_cdr, np.float64, 3 * count, self.points_at).reshape(count, 3)
+        self.waves_colors = np.frombuffer(self.waves_cdr, np.float32, 4 * count, self.colors_at).reshape(count, 4)
         self.color_scale = 0.1  # [m], grows with the largest |ζ| seen, so that the colours do not flicker
 
     def due(self, t: float) -> bool:
@@ -150,8 +159,8 @@ class LiveView:
             self.pub_hull.publish(bytes(self.hull_cdr))
         if waves_wanted:
             self._fill_waves(float(sim.state[0]), float(sim.state[1]), t)
-            self.waves.header.stamp.sec, self.waves.header.stamp.nanosec = sec, nanosec
-            self.pub_waves.publish(self.waves)
+            self.waves_cdr[4:12] = sec.to_bytes(4, "little", signed=True) + nanosec.to_bytes(4, "little")
+            self.pub_waves.publish(bytes(self.waves_cdr))
         self.published += 1
 
     def _fill_waves(self, x: float, y: float, t: float) -> None:
@@ -159,8 +168,21 @@ class LiveView:
         zeta = np.asarray(self.run.waves.elevation(gx, gy, t), dtype=float)
         zeta = np.where(np.isfinite(zeta), zeta, 0.0)
         self.color_scale = max(self.color_scale, float(np.abs(zeta).max(initial=0.0)))
-        colors = elevation_colors(zeta, self.color_scale).reshape(-1, 4).tolist()
-        for point, color, px, py, pz, (r, g, b, a) in zip(self.grid_points, self.grid_colors, gx.ravel().tolist(),
-                                                          gy.ravel().tolist(), zeta.ravel().tolist(), colors):
-            point.x, point.y, point.z = px, py, pz
-            color.r, color.g, color.b, color.a = r, g, b, a
+        vertices = np.stack([gx.ravel(), gy.ravel(), zeta.ravel()], axis=1)
+        self.waves_points[:] = vertices[self.triangles]
+        self.waves_colors[:] = elevation_colors(zeta, self.color_scale).reshape(-1, 4)[self.triangles]
+
+    def waves_message(self) -> Any:
+        """The last wave marker published, as a visualization_msgs/Marker (for tests and tools)."""
+        from rclpy.serialization import deserialize_message
+        from visualization_msgs.msg import Marker
+
+        return deserialize_message(bytes(self.waves_cdr), Marker)
+
+
+def _unique_offset(data: bytes | bytearray, block: bytes, what: str) -> int:
+    """Where ``block`` lies in ``data``: it must occur exactly once (the serialized layout is then known)."""
+    at = data.find(block)
+    if at < 0 or data.find(block, at + 1) >= 0:
+        raise RuntimeError(f"{what}: not found once in the serialized marker")
+    return at
