@@ -44,6 +44,7 @@ setup(
             "player = ship_sim_ros.nodes.player:main",
             "simulator = ship_sim_ros.nodes.simulator:main",
             "autopilot = ship_sim_ros.nodes.autopilot:main",
+            "foxglove_bridge = ship_sim_ros.nodes.foxglove_bridge:main",
         ],
     },
 )

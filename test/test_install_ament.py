@@ -22,7 +22,7 @@ from ros_test_support import assert_one_line_error, reserve_domain_id, ros_envir
 
 ROOT = Path(__file__).resolve().parent.parent
 PACKAGE = "ship_sim_ros"
-EXECUTABLES = {"ship-sim", "simulator", "autopilot", "recorder", "player"}
+EXECUTABLES = {"ship-sim", "simulator", "autopilot", "recorder", "player", "foxglove_bridge"}
 """The console scripts the README documents."""
 
 
