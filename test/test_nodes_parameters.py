@@ -120,3 +120,30 @@ def test_schedule_restart_after_a_pause_has_no_catch_up():
     assert schedule.deadline(5.0) == pytest.approx(5.0)
     schedule.restart(wall_now=65.0, sim_now=5.0)
     assert schedule.deadline(5.02) == pytest.approx(65.02)
+
+
+@pytest.mark.parametrize("module", ["recorder", "player", "foxglove_bridge"])
+def test_nodes_without_runtime_changes_declare_every_parameter_read_only(module):
+    """The recorder, the player and the bridge read their parameters once: each is declared read-only, so that
+    ``ros2 param set`` is refused ("Trying to set a read-only parameter") instead of silently doing nothing."""
+    import importlib
+
+    from ship_sim_ros.nodes.node_support import declare_parameters
+
+    class Declared:
+        def __init__(self, value) -> None:
+            self.value = value
+
+    class Node:
+        def __init__(self) -> None:
+            self.descriptors: dict = {}
+
+        def declare_parameter(self, name, default, descriptor):
+            self.descriptors[name] = descriptor
+            return Declared(default)
+
+    params = importlib.import_module(f"ship_sim_ros.nodes.{module}").PARAMETERS
+    node = Node()
+    declare_parameters(node, params)
+    assert node.descriptors and all(d.read_only for d in node.descriptors.values())
+    assert all(d.description.endswith("; read-only: set at start-up") for d in node.descriptors.values())

@@ -295,3 +295,23 @@ def test_log_time_header_logs_header_stamps_and_the_latest_clock(tmp_path):
     stamps = [m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec for _, m in logged["/probe/pose"]]
     assert [t for t, _ in logged["/probe/pose"]] == stamps == [c + 5_000_000_000 for c in clock_ns]
     assert [t for t, _ in logged["/tf"]] == stamps
+
+
+def test_ros2_param_set_is_refused_while_it_records(tmp_path):
+    """The recorder reads its parameters at start-up: a change while it runs is refused, and the value stays."""
+    from ros_calls import get_parameters, set_parameter
+    from ros_harness import NodeProcess, Probe
+
+    domain = reserve_domain_id()
+    probe = Probe(domain)
+    try:
+        probe.start(NodeProcess("ship_sim_ros.nodes.recorder", tmp_path, domain, None,
+                                {"output": str(tmp_path / "bag")}))
+        for name, value in (("output", str(tmp_path / "other")), ("flush_period_s", 0.5), ("compression", "none")):
+            result = set_parameter(probe, "/recorder", name, value, timeout=60.0)
+            assert not result.successful and f"read-only parameter: {name}" in result.reason, (name, result.reason)
+        assert get_parameters(probe, "/recorder", ["flush_period_s", "compression"]) == {
+            "flush_period_s": 1.0, "compression": "zstd"}
+        assert probe.stop_all()["recorder"] == 0
+    finally:
+        probe.close()

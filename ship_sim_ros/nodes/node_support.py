@@ -10,9 +10,9 @@
 - Runtime changes (``ros2 param set``): a :class:`Param` with ``dynamic=True`` may change while the node runs;
   :func:`watch_parameters` validates each change with :func:`check_changes` (the same checks as at start-up) in an
   ``add_on_set_parameters_callback`` and applies the accepted ones in a post-set callback. A refused change
-  answers ``SetParametersResult(successful=False, reason=...)`` with the one-line message. With
-  ``declare_parameters(..., runtime_changes=True)`` the others are declared read-only, so rclpy refuses them
-  ("Trying to set a read-only parameter: <name>.") and ``ros2 param describe`` shows them as such.
+  answers ``SetParametersResult(successful=False, reason=...)`` with the one-line message. Every other parameter
+  (every one, without ``declare_parameters(..., runtime_changes=True)``) is declared read-only, so rclpy refuses
+  it ("Trying to set a read-only parameter: <name>.") and ``ros2 param describe`` shows it as such.
 - Hot loops (the simulator's lockstep and pacing, the autopilot's answers): :class:`SubscriptionWaiter` waits on
   a few subscriptions directly (one rcl wait set, built once) and hands their messages to their callbacks, where
   the executor's ``spin_once`` rebuilds a wait set of every entity of the node (services, parameter services,
@@ -117,17 +117,17 @@ class Param:
 def declare_parameters(node: Any, params: Sequence[Param], runtime_changes: bool = False) -> dict[str, Any]:
     """Declare ``params`` on an rclpy node (dynamically typed) and return their checked values by name.
 
-    ``runtime_changes``: the node watches its ``dynamic`` parameters (:func:`watch_parameters`); the others are
-    declared read-only, so that a change while the node runs is refused instead of silently doing nothing.
+    ``runtime_changes``: the node watches its ``dynamic`` parameters (:func:`watch_parameters`). Every other
+    parameter (all of them without ``runtime_changes``: the recorder, the player, the bridge) is declared
+    read-only, so that a change while the node runs is refused instead of silently doing nothing.
     """
     from rcl_interfaces.msg import ParameterDescriptor
 
     values: dict[str, Any] = {}
     for param in params:
         description = f"{param.description} ({param.expectation()})"
-        read_only = runtime_changes and not param.dynamic
-        if runtime_changes:
-            description += "; changes at runtime" if param.dynamic else "; read-only: set at start-up"
+        read_only = not (runtime_changes and param.dynamic)
+        description += "; read-only: set at start-up" if read_only else "; changes at runtime"
         descriptor = ParameterDescriptor(description=description, dynamic_typing=True, read_only=read_only)
         default = None if param.kind == "str_list" and not param.default else param.default
         declared = node.declare_parameter(param.name, default, descriptor)
