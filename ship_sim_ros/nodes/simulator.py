@@ -51,6 +51,7 @@ from __future__ import annotations
 import copy
 import fnmatch
 import math
+import os
 import sys
 import time
 from collections import deque
@@ -826,6 +827,11 @@ class _Loop:
         if open_period:
             s.lockstep.open(stamp_nanoseconds(s.sim.t), time.time_ns())
         s.publish_state()
+        if s.schedule.paced:
+            # The process woken to take the state often runs on this core, and the scheduler lets it wait until
+            # the simulator blocks again, after the next step (at 100 Hz, p99 delivery 2.1 ms); handing the core
+            # over now lets it take the state at once (p99 1.5 ms).
+            os.sched_yield()
 
 
 def expand_subscriptions(node: Any, entries: list[str], published: list[str]) -> list[tuple[str | None, str]]:
