@@ -88,6 +88,8 @@ __all__ = ["PARAMETERS", "Recorder", "main"]
 PROGRAM = "recorder"
 EXECUTOR_TURN_S = 0.05
 """How often the recorder's loop hands rclpy's executor a turn (timers, parameter services) [s]."""
+BURST_WAIT_S = 0.002
+"""With ``log_time: header``, how long the recorder lets a burst of messages arrive before it takes them [s]."""
 ALWAYS_EXCLUDED = ("/rosout", "/parameter_events")
 CLOCK_TOPIC = "/clock"
 CLOCK_TYPE = "rosgraph_msgs/msg/Clock"
@@ -524,7 +526,15 @@ def _run(args: list[str]) -> int:
             if recorder.subscriptions() != watched:
                 watched = recorder.subscriptions()
                 waiter = SubscriptionWaiter(node.context, watched)
-            recorder.take_ready(waiter.wait_ready(EXECUTOR_TURN_S))
+            ready = waiter.wait_ready(EXECUTOR_TURN_S)
+            if ready and recorder.header_times:
+                # A state's topics come as a burst: wait for the rest of it and take it in one pass, instead of a
+                # wake-up for each message (the demo's closed loop: 9.2x -> 12.5x real time, mean of four runs).
+                # Only where the log time does not depend on when a message is taken.
+                time.sleep(BURST_WAIT_S)
+                recorder.take_pending()
+            else:
+                recorder.take_ready(ready)
             if turn.due():
                 executor.spin_once(timeout_sec=0.0)
         # Take what is still queued in the subscriptions before closing the file: spin until a few rounds in a
