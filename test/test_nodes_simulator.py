@@ -510,7 +510,7 @@ def test_rejects_a_wait_entry_that_is_no_ros_name(tmp_path, entry):
 
 def test_a_poll_that_takes_a_command_does_not_wait_for_another():
     """The lockstep command for a state often arrives while the simulator still publishes that state; a poll that
-    took it must return at once, not wait on until the executor's next turn (the demo's loop ran at 5x instead of
+    took it must return at once, not wait on until the executor's next turn (the demo's loop ran at 6.9x instead of
     14x real time). A poll that took nothing waits, at most ``timeout``, for one."""
     from ship_sim_ros.nodes.node_support import ServiceSlot
     from ship_sim_ros.nodes.simulator import _Loop

@@ -119,7 +119,6 @@ class LiveView:
         waves.pose.orientation.w = 1.0
         waves.scale.x = waves.scale.y = waves.scale.z = 1.0
         waves.color = ColorRGBA(r=WATERLINE_COLOR[0], g=WATERLINE_COLOR[1], b=WATERLINE_COLOR[2], a=0.85)
-        self.waves = waves
         self.triangles = grid_triangles(self.resolution)
         # Serialized once with marker values in the vertices; each publication writes its stamp, the vertices
         # (float64 x, y, z) and their colours (float32 r, g, b, a) into the bytes where those values lie. rclpy's

@@ -523,9 +523,9 @@ def _run(args: list[str]) -> int:
         # (discovery, flush) and the parameter services.
         waiter, watched, turn = None, None, ServiceSlot(EXECUTOR_TURN_S)
         while not signals.requested and rclpy.ok():
-            if recorder.subscriptions() != watched:
-                watched = recorder.subscriptions()
-                waiter = SubscriptionWaiter(node.context, watched)
+            subscriptions = recorder.subscriptions()
+            if subscriptions != watched:
+                watched, waiter = subscriptions, SubscriptionWaiter(node.context, subscriptions)
             ready = waiter.wait_ready(EXECUTOR_TURN_S)
             if ready and recorder.header_times:
                 # A state's topics come as a burst: wait for the rest of it and take it in one pass, instead of a

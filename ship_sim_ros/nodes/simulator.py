@@ -640,7 +640,7 @@ class _Loop:
 
         A command taken ends the poll: the lockstep command for a state often arrives while the simulator still
         publishes that state (to a recorder), and a wait after it lasted until the executor's next turn, up to
-        :data:`SERVICE_INTERVAL_S` a step (the demo's closed loop ran 5x real time instead of 20x).
+        :data:`SERVICE_INTERVAL_S` a step (the demo's closed loop ran 6.9x real time instead of 14x).
         """
         if self.service.due():
             self.executor.spin_once(timeout_sec=0.0)
