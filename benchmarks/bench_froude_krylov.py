@@ -16,12 +16,12 @@ from pathlib import Path
 import numpy as np
 from timing import best_of
 
-from ship_sim_ros.physics.dynamics import Gravity, ShipDynamics, Simulation, dof_indices
-from ship_sim_ros.physics.froude_krylov import FroudeKrylovRestoring
-from ship_sim_ros.physics.hydrostatics import HydrostaticModel
-from ship_sim_ros.physics.spectra import irregular_sea
-from ship_sim_ros.physics.waves import WaveField
-from ship_sim_ros.ship_file import load_ship
+from ship_sim_ros.io.ship_file import load_ship
+from ship_sim_ros.physics.dynamics.rigid_body import Gravity, ShipDynamics, Simulation, dof_indices
+from ship_sim_ros.physics.hydrodynamics.froude_krylov import FroudeKrylovRestoring
+from ship_sim_ros.physics.sea.spectra import irregular_sea
+from ship_sim_ros.physics.sea.waves import WaveField
+from ship_sim_ros.physics.vessel.hydrostatics import HydrostaticModel
 
 ROOT = Path(__file__).resolve().parent.parent
 

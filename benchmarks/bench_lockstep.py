@@ -65,7 +65,7 @@ def _autopilot_parameters(scenario) -> dict[str, str]:
 
 def run_lockstep(scenario_path: Path, duration: float, domain_id: int, profile: Path | None = None) -> dict:
     """One closed-loop run (autopilot + simulator processes); returns :func:`read_simulator_log`'s numbers."""
-    from ship_sim_ros.scenario import load_scenario
+    from ship_sim_ros.io.scenario import load_scenario
 
     scenario = load_scenario(scenario_path)
     env = node_environment(domain_id)
@@ -108,7 +108,7 @@ def run_demo(duration: float) -> dict:
 
 def offline_rate(scenario_path: Path, duration: float) -> float:
     """Sim seconds per wall second of the offline run (library autopilot, no ROS)."""
-    from ship_sim_ros.scenario import build_simulation, load_scenario
+    from ship_sim_ros.io.scenario import build_simulation, load_scenario
 
     run = build_simulation(load_scenario(scenario_path))
     sim = run.simulation

@@ -34,7 +34,7 @@ HOUR = 3600.0
 
 def _pitch_record(simulation, duration: float) -> dict:
     """Step ``simulation`` for ``duration`` s; the pitch means of the first and last hour, and the extremes."""
-    from ship_sim_ros.physics.dynamics import SimulationDiverged
+    from ship_sim_ros.physics.dynamics.rigid_body import SimulationDiverged
 
     n = int(round(duration / simulation.dt))
     window = min(n, int(round(HOUR / simulation.dt)))
@@ -63,7 +63,7 @@ def table2_run(job: dict) -> dict:
     """One Table 2 test for ``job['duration']`` s (a top-level function, for worker processes)."""
     from ship_sim_ros.analysis.response import regular_wave_simulation
     from ship_sim_ros.analysis.validation import CAMPAIGN_DT, INITIAL_ROLL_DEG, scheduled_autopilot_gains
-    from ship_sim_ros.ship_file import load_ship
+    from ship_sim_ros.io.ship_file import load_ship
 
     ship = load_ship(ROOT / "config" / "ships" / "sspa2733_roro.yaml")
     speed = ship.speed_from_froude(job["froude"])
@@ -76,7 +76,7 @@ def table2_run(job: dict) -> dict:
 
 def irregular_run(job: dict) -> dict:
     """The shipped irregular scenario with ``job['model']`` for ``job['duration']`` s."""
-    from ship_sim_ros.scenario import build_simulation, load_scenario
+    from ship_sim_ros.io.scenario import build_simulation, load_scenario
 
     scenario = replace(load_scenario(IRREGULAR), model=job["model"])
     return {**job, **_pitch_record(build_simulation(scenario).simulation, job["duration"])}
@@ -104,7 +104,7 @@ def main(argv: list[str] | None = None) -> int:
     if not 1 <= args.workers <= 64:
         parser.error(f"--workers: expected 1 to 64, found {args.workers}")
     from ship_sim_ros.analysis.validation import thesis_table
-    from ship_sim_ros.physics.model import MODELS
+    from ship_sim_ros.physics.dynamics.assembly import MODELS
 
     for model in _names(args.models) + _names(args.irregular_models):
         if model not in MODELS:

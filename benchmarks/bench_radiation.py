@@ -24,10 +24,10 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def measure() -> dict:
     os.environ["SHIP_SIM_CACHE"] = tempfile.mkdtemp(prefix="ship-sim-bench-")
-    from ship_sim_ros.physics.model import wave_frequency_corner, zero_speed_retardation
-    from ship_sim_ros.physics.radiation import MemoryForce
-    from ship_sim_ros.physics.strip_theory import StripTheory
-    from ship_sim_ros.ship_file import load_ship
+    from ship_sim_ros.io.ship_file import load_ship
+    from ship_sim_ros.physics.dynamics.assembly import wave_frequency_corner, zero_speed_retardation
+    from ship_sim_ros.physics.hydrodynamics.radiation import MemoryForce
+    from ship_sim_ros.physics.hydrodynamics.strip_theory import StripTheory
 
     ship = load_ship(ROOT / "config" / "ships" / "sspa2733_roro.yaml")
     speed = ship.speed_from_froude(0.21)

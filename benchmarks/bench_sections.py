@@ -18,10 +18,10 @@ from pathlib import Path
 import numpy as np
 
 try:
-    from ship_sim_ros.physics.sections import section_coefficients
+    from ship_sim_ros.physics.hydrodynamics.sections import section_coefficients
 except ModuleNotFoundError:  # run from a source checkout that is not installed
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-    from ship_sim_ros.physics.sections import section_coefficients
+    from ship_sim_ros.physics.hydrodynamics.sections import section_coefficients
 
 
 def _hulls() -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:

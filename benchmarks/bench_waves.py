@@ -16,9 +16,9 @@ import math
 import numpy as np
 from timing import best_of
 
-from ship_sim_ros.physics.constants import RHO_SEAWATER
-from ship_sim_ros.physics.spectra import irregular_sea
-from ship_sim_ros.physics.waves import WaveField
+from ship_sim_ros.physics.common.constants import RHO_SEAWATER
+from ship_sim_ros.physics.sea.spectra import irregular_sea
+from ship_sim_ros.physics.sea.waves import WaveField
 
 
 def _hull_points(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

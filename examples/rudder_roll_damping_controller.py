@@ -11,7 +11,7 @@ Control law (angles in rad, positive rudder = trailing edge to starboard = starb
     δ = sat( c1 e + c2 r − k_p p ),      e = wrap(ψ − ψ_ref)
 
 - ``c1 e + c2 r`` is the library heading autopilot (Koskinen 2012, eq. 12, in REP 103 axes:
-  :class:`ship_sim_ros.physics.autopilot.HeadingAutopilot`): bow to port of the reference (e > 0) or swinging
+  :class:`ship_sim_ros.physics.control.autopilot.HeadingAutopilot`): bow to port of the reference (e > 0) or swinging
   to port (r > 0) gives starboard rudder, which turns the ship back.
 - ``− k_p p`` damps roll. Sign check (docs/conventions.md): positive roll φ lifts the port side, so p > 0 rolls
   the ship towards starboard-down. Starboard rudder (δ > 0) pushes the stern to port: the rudder's side force
@@ -41,7 +41,7 @@ import signal
 import sys
 from typing import Any
 
-from ship_sim_ros.physics.autopilot import HeadingAutopilot
+from ship_sim_ros.physics.control.autopilot import HeadingAutopilot
 
 
 class RudderRollDampingLaw:

@@ -38,13 +38,13 @@ __all__ = ["real_time_factor", "turning_circle_against_shipmmg", "startup_time",
 
 def real_time_factor(sea: str = "regular", duration: float = 120.0, warmup: float = 10.0) -> dict[str, float]:
     """Case (a) (``sea="regular"``) or (b) (``sea="irregular"``): RTF of the 5-DOF ro-ro at dt 0.05 s."""
-    from .config import package_config_dir
-    from .physics.autopilot import AutopilotController, HeadingAutopilot
-    from .physics.dynamics import Simulation
-    from .physics.model import build_model
-    from .physics.spectra import irregular_sea
-    from .physics.waves import WaveField
-    from .ship_file import load_ship
+    from .io.config import package_config_dir
+    from .io.ship_file import load_ship
+    from .physics.control.autopilot import AutopilotController, HeadingAutopilot
+    from .physics.dynamics.assembly import build_model
+    from .physics.dynamics.rigid_body import Simulation
+    from .physics.sea.spectra import irregular_sea
+    from .physics.sea.waves import WaveField
 
     ship = load_ship(package_config_dir() / "ships" / "sspa2733_roro.yaml")
     speed = ship.speed_from_froude(0.21)
@@ -111,8 +111,8 @@ def turning_circle_against_shipmmg(duration: float = 80.0, dt: float = 0.1, repe
     ``speed_ratio`` (shipmmg / ours, warm); ``max_track_difference_per_L``; ``dt_s``.
     """
     from .analysis.manoeuvres import MMGManoeuvringModel, constant_rudder, simulate_mmg_3dof
-    from .config import package_config_dir
-    from .ship_file import load_ship
+    from .io.config import package_config_dir
+    from .io.ship_file import load_ship
 
     try:
         import shipmmg.mmg_3dof as shipmmg_3dof
@@ -148,7 +148,7 @@ def turning_circle_against_shipmmg(duration: float = 80.0, dt: float = 0.1, repe
 
 
 _STARTUP = ("import time, sys; t0 = float(sys.argv[1]); "
-            "from ship_sim_ros.scenario import load_scenario, build_simulation; "
+            "from ship_sim_ros.io.scenario import load_scenario, build_simulation; "
             "run = build_simulation(load_scenario('scenarios/default.yaml')); run.simulation.step(); "
             "print(time.time() - t0)")
 

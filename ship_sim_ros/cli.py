@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import ConfigError
-from .physics.dynamics import SimulationDiverged, SimulationResult
+from .io.config import ConfigError
+from .physics.dynamics.rigid_body import SimulationDiverged, SimulationResult
 
 __all__ = ["main", "parse_float_list"]
 
@@ -53,8 +53,8 @@ def _print_table(rows: list[dict], keys: Sequence[str]) -> None:
 
 
 def _cmd_hydrostatics(args: argparse.Namespace) -> int:
-    from .physics.hydrostatics import hydrostatics
-    from .ship_file import load_ship
+    from .io.ship_file import load_ship
+    from .physics.vessel.hydrostatics import hydrostatics
 
     ship = load_ship(args.ship)
     values = {k: float(v) for k, v in hydrostatics(ship).as_dict().items()}
@@ -68,8 +68,8 @@ def _cmd_hydrostatics(args: argparse.Namespace) -> int:
 
 
 def _cmd_gz(args: argparse.Namespace) -> int:
-    from .physics.hydrostatics import gz_curve
-    from .ship_file import load_ship
+    from .io.ship_file import load_ship
+    from .physics.vessel.hydrostatics import gz_curve
 
     heels_deg = parse_float_list(args.heel_deg, "--heel-deg")
     if np.any(np.abs(heels_deg) >= 90.0):
@@ -145,7 +145,7 @@ def write_result_csv(path: Path, result: SimulationResult, z_equilibrium: float)
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from .scenario import build_simulation, load_scenario
+    from .io.scenario import build_simulation, load_scenario
 
     scenario = load_scenario(args.scenario)
     duration = scenario.duration if args.duration is None else args.duration
@@ -196,9 +196,9 @@ def _ship_speed(ship, froude: float | None, speed_mps: float | None) -> float:
 
 
 def _cmd_coefficients(args: argparse.Namespace) -> int:
-    from .physics.kinematics import DOF_NAMES
-    from .physics.strip_theory import StripTheory
-    from .ship_file import load_ship
+    from .io.ship_file import load_ship
+    from .physics.common.kinematics import DOF_NAMES
+    from .physics.hydrodynamics.strip_theory import StripTheory
 
     omega = parse_float_list(args.omega, "--omega")
     if np.any(omega <= 0):
@@ -232,7 +232,7 @@ def _cmd_coefficients(args: argparse.Namespace) -> int:
 def _time_response(job: tuple) -> dict:
     """One regular-wave run of ``ship-sim rao --method time`` (a top-level function, for worker processes)."""
     from .analysis.response import regular_wave_response
-    from .ship_file import load_ship
+    from .io.ship_file import load_ship
 
     ship_path, omega, heading, amplitude, speed, model, dt = job
     ship = load_ship(ship_path)
@@ -251,7 +251,7 @@ def _cmd_rao(args: argparse.Namespace) -> int:
     from concurrent.futures import ProcessPoolExecutor
 
     from .analysis.linear import linear_response
-    from .ship_file import load_ship
+    from .io.ship_file import load_ship
 
     omega = parse_float_list(args.omega, "--omega")
     if np.any(omega <= 0):
@@ -306,8 +306,8 @@ def _cmd_rao(args: argparse.Namespace) -> int:
 
 def _cmd_manoeuvre(args: argparse.Namespace) -> int:
     from .analysis.manoeuvres import TurningCircleMeasures, manoeuvre_time_step, simulate_manoeuvre
-    from .physics.model import ModelOptions
-    from .ship_file import load_ship
+    from .io.ship_file import load_ship
+    from .physics.dynamics.assembly import ModelOptions
 
     ship = load_ship(args.ship)
     if ship.manoeuvring is None:
@@ -365,8 +365,8 @@ def _cmd_manoeuvre(args: argparse.Namespace) -> int:
 
 def _cmd_stability(args: argparse.Namespace) -> int:
     from .analysis.stability import detect_parametric_roll
-    from .physics.waves import encounter_frequency, wavenumber
-    from .scenario import build_simulation, load_scenario
+    from .io.scenario import build_simulation, load_scenario
+    from .physics.sea.waves import encounter_frequency, wavenumber
 
     scenario = load_scenario(args.scenario)
     duration = scenario.duration if args.duration is None else args.duration
@@ -438,8 +438,8 @@ def _cmd_validate(args: argparse.Namespace) -> int:
 
 
 def _cmd_roll_damping(args: argparse.Namespace) -> int:
-    from .physics.roll_damping import IkedaRollDamping
-    from .ship_file import load_ship
+    from .io.ship_file import load_ship
+    from .physics.roll_damping.ikeda import IkedaRollDamping
 
     if not (math.isfinite(args.omega) and args.omega > 0):
         raise CliError(f"--omega: expected a positive roll frequency [rad/s], found {args.omega}")
@@ -466,7 +466,7 @@ def _cmd_roll_damping(args: argparse.Namespace) -> int:
 
 def _cmd_decay(args: argparse.Namespace) -> int:
     from .analysis.decay import decay_analysis, roll_restoring_energy, simulate_decay
-    from .ship_file import load_ship
+    from .io.ship_file import load_ship
 
     ship = load_ship(args.ship)
     speed = _ship_speed(ship, args.froude, None)
@@ -500,7 +500,7 @@ def _cmd_decay(args: argparse.Namespace) -> int:
 
 
 def _cmd_demo(args: argparse.Namespace) -> int:
-    from .nodes.demo import run_from_args
+    from .launch.demo import run_from_args
 
     return run_from_args(args)
 
@@ -602,7 +602,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(handler=_cmd_validate)
 
     p = sub.add_parser("demo", help="simulator, autopilot and recorder nodes over ROS 2: MCAP log, summary, plot")
-    from .nodes.demo import add_arguments as add_demo_arguments
+    from .launch.demo import add_arguments as add_demo_arguments
 
     add_demo_arguments(p)
     p.set_defaults(handler=_cmd_demo)

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-from ship_sim_ros.ship_file import load_ship
+from ship_sim_ros.io.ship_file import load_ship
 
 CONFIG = Path(__file__).resolve().parent.parent / "config"
 

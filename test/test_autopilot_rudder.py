@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 from ship_sim_ros.analysis.manoeuvres import MMGManoeuvringModel, simulate_mmg_3dof
-from ship_sim_ros.physics.autopilot import HeadingAutopilot
-from ship_sim_ros.physics.manoeuvring import body_to_mmg
-from ship_sim_ros.physics.rudder import DEFAULT_MAX_RUDDER_ANGLE, DEFAULT_MAX_RUDDER_RATE, RudderActuator
-from ship_sim_ros.ship_file import load_ship
+from ship_sim_ros.io.ship_file import load_ship
+from ship_sim_ros.physics.control.autopilot import HeadingAutopilot
+from ship_sim_ros.physics.manoeuvring.hull_forces import body_to_mmg
+from ship_sim_ros.physics.manoeuvring.rudder import DEFAULT_MAX_RUDDER_ANGLE, DEFAULT_MAX_RUDDER_RATE, RudderActuator
 
 DEG = math.pi / 180.0
 

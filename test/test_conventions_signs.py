@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.kinematics import rotation_matrix
-from ship_sim_ros.physics.waves import WaveField, encounter_frequency, wavenumber
-from ship_sim_ros.scenario import SeaSpec, wave_field
+from ship_sim_ros.io.scenario import SeaSpec, wave_field
+from ship_sim_ros.physics.common.kinematics import rotation_matrix
+from ship_sim_ros.physics.sea.waves import WaveField, encounter_frequency, wavenumber
 
 
 def test_positive_roll_lifts_the_port_side():
@@ -55,9 +55,9 @@ def test_relative_heading_90_comes_from_starboard():
 def test_positive_rudder_pushes_the_stern_to_port_and_turns_the_bow_to_starboard(config_dir):
     """docs/conventions.md, rudder: δ > 0 gives Y > 0 and N < 0 at forward speed; the autopilot answers a bow to
     port of its set-point with starboard (positive) rudder."""
-    from ship_sim_ros.physics.autopilot import HeadingAutopilot
-    from ship_sim_ros.physics.model import manoeuvring_forces
-    from ship_sim_ros.ship_file import load_ship
+    from ship_sim_ros.io.ship_file import load_ship
+    from ship_sim_ros.physics.control.autopilot import HeadingAutopilot
+    from ship_sim_ros.physics.dynamics.assembly import manoeuvring_forces
 
     ship = load_ship(config_dir / "ships" / "kvlcc2.yaml")
     forces = manoeuvring_forces(ship, 1.179, free_surge=True)

@@ -5,10 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.dynamics import Gravity, ShipDynamics, Simulation, dof_indices
-from ship_sim_ros.physics.froude_krylov import FroudeKrylovRestoring
-from ship_sim_ros.physics.hydrostatics import HydrostaticModel, hydrostatics
-from ship_sim_ros.physics.waves import WaveField
+from ship_sim_ros.physics.dynamics.rigid_body import Gravity, ShipDynamics, Simulation, dof_indices
+from ship_sim_ros.physics.hydrodynamics.froude_krylov import FroudeKrylovRestoring
+from ship_sim_ros.physics.sea.waves import WaveField
+from ship_sim_ros.physics.vessel.hydrostatics import HydrostaticModel, hydrostatics
 
 
 def _simulation(ship, blocked=(), dt=0.05, disturbance=None):

@@ -12,10 +12,10 @@ import math
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.autopilot import AutopilotController, HeadingAutopilot
-from ship_sim_ros.physics.dynamics import Simulation, SimulationResult
-from ship_sim_ros.physics.model import ModelOptions, build_model
-from ship_sim_ros.physics.waves import WaveField
+from ship_sim_ros.physics.control.autopilot import AutopilotController, HeadingAutopilot
+from ship_sim_ros.physics.dynamics.assembly import ModelOptions, build_model
+from ship_sim_ros.physics.dynamics.rigid_body import Simulation, SimulationResult
+from ship_sim_ros.physics.sea.waves import WaveField
 
 DT = 0.05
 

@@ -7,12 +7,12 @@ import numpy as np
 import pytest
 from scipy import integrate
 
-from ship_sim_ros.config import package_config_dir
-from ship_sim_ros.physics.constants import GRAVITY
-from ship_sim_ros.physics.froude_krylov import FroudeKrylovRestoring
-from ship_sim_ros.physics.hydrostatics import HydrostaticModel
-from ship_sim_ros.physics.waves import WaveField
-from ship_sim_ros.ship_file import load_ship
+from ship_sim_ros.io.config import package_config_dir
+from ship_sim_ros.io.ship_file import load_ship
+from ship_sim_ros.physics.common.constants import GRAVITY
+from ship_sim_ros.physics.hydrodynamics.froude_krylov import FroudeKrylovRestoring
+from ship_sim_ros.physics.sea.waves import WaveField
+from ship_sim_ros.physics.vessel.hydrostatics import HydrostaticModel
 
 L, B, T, RHO = 100.0, 10.0, 3.0, 1025.0
 
@@ -84,7 +84,7 @@ def test_roro_gm_differs_between_crest_and_trough_amidships(roro):
 @pytest.mark.parametrize("depth", [math.inf, 40.0])
 def test_fused_regular_wave_kernel_equals_pressure_integration_of_the_wave_field(depth):
     """The compiled regular-wave path (vertex phases relative to G) integrates WaveField's own pressure."""
-    from ship_sim_ros.physics.kinematics import rotation_matrix
+    from ship_sim_ros.physics.common.kinematics import rotation_matrix
 
     ship = load_ship(package_config_dir() / "ships" / "sspa2733_roro.yaml")
     waves = WaveField.regular(2.0, 0.6, math.radians(40.0), depth=depth)
@@ -108,7 +108,7 @@ def test_fused_regular_wave_kernel_equals_pressure_integration_of_the_wave_field
                                                          ("mixed", math.inf, 2e-6), ("mixed", 40.0, 2e-6)])
 def test_fused_irregular_kernel_equals_pressure_integration_of_the_wave_field(precision, depth, tolerance):
     """The compiled N ≥ 2 path (phases relative to G) integrates WaveField's own pressure (centroid phases)."""
-    from ship_sim_ros.physics.kinematics import rotation_matrix
+    from ship_sim_ros.physics.common.kinematics import rotation_matrix
 
     ship = load_ship(package_config_dir() / "ships" / "sspa2733_roro.yaml")
     rng = np.random.default_rng(4)

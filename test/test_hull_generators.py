@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.hull import (
+from ship_sim_ros.physics.geometry.hull import (
     ParametricHullParameters,
     box_hull,
     offsets_hull,
@@ -11,7 +11,7 @@ from ship_sim_ros.physics.hull import (
     read_offsets_csv,
     wigley_hull,
 )
-from ship_sim_ros.physics.hydrostatics import upright_hydrostatics
+from ship_sim_ros.physics.vessel.hydrostatics import upright_hydrostatics
 
 
 def test_offsets_table_of_a_box_gives_box_hydrostatics(config_dir):
@@ -69,8 +69,8 @@ def test_bad_offsets_are_rejected(tmp_path):
 def test_ship_file_with_an_offsets_hull(tmp_path, config_dir):
     import yaml
 
-    from ship_sim_ros.physics.hydrostatics import hydrostatics
-    from ship_sim_ros.ship_file import load_ship
+    from ship_sim_ros.io.ship_file import load_ship
+    from ship_sim_ros.physics.vessel.hydrostatics import hydrostatics
 
     data = yaml.safe_load((config_dir / "ships" / "box_barge.yaml").read_text())
     data["hull"] = {"generator": "offsets", "file": str(config_dir / "hulls" / "box_barge_offsets.csv"),

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.hull import Hull, box_hull
+from ship_sim_ros.physics.geometry.hull import Hull, box_hull
 
 
 def test_box_sections_at_a_draught():

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.hydrostatics import HydrostaticModel, gz_curve, hydrostatics
+from ship_sim_ros.physics.vessel.hydrostatics import HydrostaticModel, gz_curve, hydrostatics
 
 L, B, T, KG, RHO = 100.0, 10.0, 3.0, 3.0, 1025.0
 BM = B**2 / (12 * T)

@@ -6,9 +6,9 @@ import math
 import pytest
 from scipy import integrate
 
-from ship_sim_ros.physics.hull import WIGLEY_FORMS, wigley_half_breadth
-from ship_sim_ros.physics.hydrostatics import hydrostatics, upright_hydrostatics
-from ship_sim_ros.ship_file import load_ship
+from ship_sim_ros.io.ship_file import load_ship
+from ship_sim_ros.physics.geometry.hull import WIGLEY_FORMS, wigley_half_breadth
+from ship_sim_ros.physics.vessel.hydrostatics import hydrostatics, upright_hydrostatics
 
 
 @pytest.mark.parametrize("form", [1, 2, 3, 4])

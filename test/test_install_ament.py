@@ -89,7 +89,7 @@ def test_the_installed_simulator_runs_from_its_prefix(installed, tmp_path):
     assert line == "simulator: error: parameter 'mode': expected one of realtime, fast, rtf, got 'warp'"
     # The executable's interpreter imports the installed package and finds config/ through the ament index.
     interpreter = simulator.read_text().splitlines()[0].removeprefix("#!")
-    where = subprocess.run([interpreter, "-c", "import ship_sim_ros, ship_sim_ros.config as c; "
+    where = subprocess.run([interpreter, "-c", "import ship_sim_ros, ship_sim_ros.io.config as c; "
                             "print(ship_sim_ros.__file__); print(c.package_config_dir())"],
                            cwd=tmp_path, env=env, stdin=subprocess.DEVNULL, capture_output=True, text=True,
                            timeout=60)

@@ -22,8 +22,8 @@ from ship_sim_ros.analysis.manoeuvres import (
     simulate_mmg_3dof,
     zigzag_measures,
 )
-from ship_sim_ros.physics.rudder import RudderActuator
-from ship_sim_ros.ship_file import load_ship
+from ship_sim_ros.io.ship_file import load_ship
+from ship_sim_ros.physics.manoeuvring.rudder import RudderActuator
 
 FIELDS = ("times", "x", "y", "heading", "u", "v", "r", "rudder", "command")
 

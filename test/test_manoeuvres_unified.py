@@ -1,4 +1,4 @@
-"""Calm-water turning circles and zig-zags with the unified model (physics.model 5dof/6dof), and ship-sim manoeuvre.
+"""Calm-water turning circles and zig-zags with the unified model (dynamics.assembly 5dof/6dof), and ship-sim manoeuvre.
 
 The ro-ro and the box barge have no captive-test data: their MMG data are Kijima's regression and assumed
 interaction coefficients (their ship files say which), so these tests check what must hold for any ship — signs,
@@ -23,8 +23,8 @@ from ship_sim_ros.analysis.manoeuvres import (
     simulate_mmg_3dof,
     turning_circle_measures,
 )
-from ship_sim_ros.physics.model import ModelOptions
-from ship_sim_ros.ship_file import load_ship
+from ship_sim_ros.io.ship_file import load_ship
+from ship_sim_ros.physics.dynamics.assembly import ModelOptions
 
 TURN = math.radians(35.0)
 
@@ -130,7 +130,7 @@ RADIATION_CASES = [("kvlcc2", 1.179, "6dof"), ("kvlcc2", 1.179, "5dof"), ("sspa2
 
 @pytest.mark.parametrize("ship_name, speed, model", RADIATION_CASES)
 def test_calm_water_manoeuvres_are_the_mmg_models_with_radiation_on(config_dir, ship_name, speed, model):
-    """Radiation on or off, the calm-water manoeuvres are one model's (physics.model docstring): turning indices
+    """Radiation on or off, the calm-water manoeuvres are one model's (dynamics.assembly docstring): turning indices
     within 2 %, zig-zag overshoots within 0.5°. Before the zero-frequency split, radiation on made the KVLCC2's 35°
     advance 2.72 L instead of 3.08 L and its 20°/20° first overshoot 13.5° instead of 10.4°.
 

@@ -40,8 +40,9 @@ from ship_sim_ros.analysis.manoeuvres import (
     zigzag_measures,
 )
 from ship_sim_ros.bench import shipmmg_parameters
-from ship_sim_ros.physics.dynamics import ShipDynamics, Simulation
-from ship_sim_ros.physics.manoeuvring import (
+from ship_sim_ros.io.ship_file import load_ship
+from ship_sim_ros.physics.dynamics.rigid_body import ShipDynamics, Simulation
+from ship_sim_ros.physics.manoeuvring.hull_forces import (
     MMG_SIGNS,
     HullManoeuvringForce,
     MMGHullCoefficients,
@@ -52,9 +53,8 @@ from ship_sim_ros.physics.manoeuvring import (
     mmg_kinematics,
     mmg_to_body,
 )
-from ship_sim_ros.physics.propeller import PropellerForce, PropellerParameters
-from ship_sim_ros.physics.rudder import RudderActuator, RudderForce, fujii_lift_gradient, rudder_inflow
-from ship_sim_ros.ship_file import load_ship
+from ship_sim_ros.physics.manoeuvring.propeller import PropellerForce, PropellerParameters
+from ship_sim_ros.physics.manoeuvring.rudder import RudderActuator, RudderForce, fujii_lift_gradient, rudder_inflow
 
 L, D, VOLUME, X_G, K_ZZ, RHO = 7.0, 0.46, 3.27, 0.25, 1.75, 1000.0  # Y&Y 2015 particulars; kvlcc2.yaml (fresh water)
 

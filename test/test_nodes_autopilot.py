@@ -17,7 +17,7 @@ from ros_harness import ROOT, NodeProcess, Probe, ros_arguments, ros_environment
 from ros_test_support import reserve_domain_id
 
 from ship_sim_ros.nodes.autopilot import PARAMETERS
-from ship_sim_ros.physics.autopilot import HeadingAutopilot
+from ship_sim_ros.physics.control.autopilot import HeadingAutopilot
 
 pytest.importorskip("rclpy")
 

@@ -24,8 +24,8 @@ import pytest
 from ros_harness import DATA, ROOT, NodeProcess, Probe, stamp_ns
 from ros_test_support import reserve_domain_id
 
+from ship_sim_ros.io.scenario import build_simulation, load_scenario
 from ship_sim_ros.nodes.simulator import wrap_heading
-from ship_sim_ros.scenario import build_simulation, load_scenario
 
 pytest.importorskip("rclpy")
 

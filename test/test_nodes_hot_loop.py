@@ -7,7 +7,7 @@ import gc
 import pytest
 
 from ship_sim_ros.nodes.node_support import ServiceSlot, freeze_startup_garbage
-from ship_sim_ros.nodes.pacing import EXECUTOR_ROOM_S, MAX_TURN_DELAY_S, SPIN_MARGIN_S, paced_wait
+from ship_sim_ros.runtime.pacing import EXECUTOR_ROOM_S, MAX_TURN_DELAY_S, SPIN_MARGIN_S, paced_wait
 
 
 class FakeClock:

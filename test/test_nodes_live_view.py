@@ -57,8 +57,8 @@ def test_wave_marker_vertices_lie_on_the_incident_wave_surface():
     """The wave marker as sent (its serialized bytes, decoded by rclpy): every vertex on the scenario's incident
     wave at the marker's time, coloured by its elevation, two triangles a cell; the stamp is the state's."""
     pytest.importorskip("visualization_msgs")
+    from ship_sim_ros.io.scenario import build_simulation, load_scenario
     from ship_sim_ros.nodes.live_view import LiveView
-    from ship_sim_ros.scenario import build_simulation, load_scenario
 
     class Publisher:
         def __init__(self) -> None:

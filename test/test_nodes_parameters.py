@@ -13,7 +13,7 @@ import pytest
 
 from ship_sim_ros.nodes import autopilot, simulator
 from ship_sim_ros.nodes.node_support import Param, ParameterError, check_changes
-from ship_sim_ros.nodes.pacing import Schedule, pace_factor
+from ship_sim_ros.runtime.pacing import Schedule, pace_factor
 
 SIMULATOR_DYNAMIC = {"mode", "real_time_factor"}
 AUTOPILOT_DYNAMIC = {"c1", "c2_s", "ci_per_s", "max_rudder_deg", "integral_limit_deg", "heading_setpoint_deg"}

@@ -17,10 +17,10 @@ import yaml
 from ros_harness import DATA, ROOT, NodeProcess, Probe, ros_arguments, ros_environment, stamp_ns
 from ros_test_support import reserve_domain_id
 
+from ship_sim_ros.io.scenario import build_simulation, load_scenario, wave_field
 from ship_sim_ros.nodes.simulator import PARAMETERS, Lockstep, quaternion_from_euler, wrap_heading
-from ship_sim_ros.physics.constants import GRAVITY
-from ship_sim_ros.physics.waves import wavenumber
-from ship_sim_ros.scenario import build_simulation, load_scenario, wave_field
+from ship_sim_ros.physics.common.constants import GRAVITY
+from ship_sim_ros.physics.sea.waves import wavenumber
 
 pytest.importorskip("rclpy")
 
@@ -216,7 +216,7 @@ RCL_ERROR = re.compile(r"^\[ERROR\] \[[\d.]+\] \[rcl\]: ")
 DIVERGING_SIMULATOR = """
 import sys
 import numpy as np
-from ship_sim_ros.physics import dynamics
+from ship_sim_ros.physics.dynamics import rigid_body as dynamics
 derivative = dynamics.ShipDynamics.derivative
 def diverging(self, state, t, total_force=None):  # NaN accelerations from t = 0.5 s on: an unstable model
     out = derivative(self, state, t, total_force)

@@ -8,13 +8,13 @@ import pytest
 
 from ship_sim_ros.analysis.linear import linear_response
 from ship_sim_ros.analysis.response import regular_wave_response
-from ship_sim_ros.physics.dynamics import Gravity, ShipDynamics, Simulation, dof_indices
-from ship_sim_ros.physics.froude_krylov import FroudeKrylovRestoring
-from ship_sim_ros.physics.hydrostatics import HydrostaticModel, hydrostatics
-from ship_sim_ros.physics.model import zero_speed_retardation
-from ship_sim_ros.physics.radiation import MemoryForce
-from ship_sim_ros.physics.strip_theory import StripTheory
-from ship_sim_ros.physics.waves import WaveField
+from ship_sim_ros.physics.dynamics.assembly import zero_speed_retardation
+from ship_sim_ros.physics.dynamics.rigid_body import Gravity, ShipDynamics, Simulation, dof_indices
+from ship_sim_ros.physics.hydrodynamics.froude_krylov import FroudeKrylovRestoring
+from ship_sim_ros.physics.hydrodynamics.radiation import MemoryForce
+from ship_sim_ros.physics.hydrodynamics.strip_theory import StripTheory
+from ship_sim_ros.physics.sea.waves import WaveField
+from ship_sim_ros.physics.vessel.hydrostatics import HydrostaticModel, hydrostatics
 
 CASES = [(0.5, 180.0), (0.8, 180.0), (0.6, 120.0), (1.0, 150.0)]
 
@@ -49,7 +49,7 @@ def test_time_domain_equals_linear_method_at_forward_speed(config_dir, ship_name
 
     (Kernels of velocities alone gave 1.3-1.8 times the strip-theory A35 and heave off by up to a factor of two near
     its cancellation at λ ≈ L, box barge ω 0.8 rad/s.)"""
-    from ship_sim_ros.ship_file import load_ship
+    from ship_sim_ros.io.ship_file import load_ship
 
     ship = load_ship(config_dir / "ships" / f"{ship_name}.yaml")
     amplitude = 0.01

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.radiation import MemoryForce, retardation_functions
-from ship_sim_ros.physics.strip_theory import StripTheory
+from ship_sim_ros.physics.hydrodynamics.radiation import MemoryForce, retardation_functions
+from ship_sim_ros.physics.hydrodynamics.strip_theory import StripTheory
 
 DT = 0.05
 

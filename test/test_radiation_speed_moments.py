@@ -10,10 +10,10 @@ import math
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.hydrostatics import HydrostaticModel
-from ship_sim_ros.physics.model import wave_frequency_corner, zero_speed_retardation
-from ship_sim_ros.physics.radiation import MemoryForce
-from ship_sim_ros.physics.strip_theory import StripTheory
+from ship_sim_ros.physics.dynamics.assembly import wave_frequency_corner, zero_speed_retardation
+from ship_sim_ros.physics.hydrodynamics.radiation import MemoryForce
+from ship_sim_ros.physics.hydrodynamics.strip_theory import StripTheory
+from ship_sim_ros.physics.vessel.hydrostatics import HydrostaticModel
 
 DT = 0.1
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from ship_sim_ros.analysis.decay import decay_analysis, simulate_decay, single_dof_restoring_energy
-from ship_sim_ros.physics.model import ModelOptions
+from ship_sim_ros.physics.dynamics.assembly import ModelOptions
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -42,8 +42,8 @@ def test_round_trip_of_linear_and_quadratic_roll_damping(roro):
 
 def test_ikeda_quadratic_decay_of_the_roro_returns_the_fitted_coefficients(roro):
     """The ship's Ikeda damping, fitted as B1 + B2 p|p| (mode ikeda_quadratic), comes back from its decay."""
-    from ship_sim_ros.physics.hydrostatics import HydrostaticModel
-    from ship_sim_ros.physics.model import roll_damping_force
+    from ship_sim_ros.physics.dynamics.assembly import roll_damping_force
+    from ship_sim_ros.physics.vessel.hydrostatics import HydrostaticModel
 
     ship = dataclasses.replace(roro, roll_damping={"mode": "ikeda_quadratic", "amplitude_range_deg": (2.0, 16.0)})
     force = roll_damping_force(ship, HydrostaticModel(ship).equilibrium(), 0.0, ship.mass.mass_matrix()[3, 3])

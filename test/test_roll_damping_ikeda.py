@@ -39,9 +39,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.constants import GRAVITY, RHO_SEAWATER
-from ship_sim_ros.physics.hull import ParametricHullParameters, parametric_hull
-from ship_sim_ros.physics.roll_damping import (
+from ship_sim_ros.io.ship_file import load_ship
+from ship_sim_ros.physics.common.constants import GRAVITY, RHO_SEAWATER
+from ship_sim_ros.physics.geometry.hull import ParametricHullParameters, parametric_hull
+from ship_sim_ros.physics.hydrodynamics.sections import section_coefficients
+from ship_sim_ros.physics.roll_damping.ikeda import (
     KAWAHARA_RANGES,
     IkedaRollDamping,
     OutOfRangeError,
@@ -61,9 +63,7 @@ from ship_sim_ros.physics.roll_damping import (
     wave_free_roll_axis,
     wave_speed_factor,
 )
-from ship_sim_ros.physics.sections import section_coefficients
-from ship_sim_ros.physics.ship import BilgeKeel
-from ship_sim_ros.ship_file import load_ship
+from ship_sim_ros.physics.vessel.ship import BilgeKeel
 
 NU_FORTRAN = 1.14e-6  # kinematic viscosity of Kawahara's Fortran and of the regression suite
 

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.sections import (
+from ship_sim_ros.physics.hydrodynamics.sections import (
     infinite_frequency_added_mass,
     lewis_area_coefficient_bounds,
     lewis_coefficients,

@@ -11,8 +11,8 @@ import math
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.constants import GRAVITY
-from ship_sim_ros.physics.sections import (
+from ship_sim_ros.physics.common.constants import GRAVITY
+from ship_sim_ros.physics.hydrodynamics.sections import (
     infinite_frequency_added_mass,
     lewis_coefficients,
     section_coefficients,
@@ -156,7 +156,7 @@ def test_added_mass_matrix_is_symmetric_a24_equals_a42():
     # Potential theory makes the radiation matrix symmetric: the roll moment of the sway motion (returned) and the
     # sway force of the roll motion come from different solutions and different pressure integrals, and must
     # agree. This uses the solver's internal per-pair routine, which returns both.
-    from ship_sim_ros.physics.sections import _solve_pairs
+    from ship_sim_ros.physics.hydrodynamics.sections import _solve_pairs
 
     for name in ("rectangle", "deep", "wide", "vee"):
         b, t, s = SECTIONS[name]

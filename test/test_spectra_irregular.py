@@ -1,4 +1,4 @@
-"""Physical checks of the wave spectra and the irregular-sea discretisation in ship_sim_ros.physics.spectra."""
+"""Physical checks of the wave spectra and the irregular-sea discretisation in ship_sim_ros.physics.sea.spectra."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy import integrate
 
-from ship_sim_ros.physics.spectra import (
+from ship_sim_ros.physics.sea.spectra import (
     SPECTRA,
     bretschneider,
     cos2s_spreading,
@@ -21,7 +21,7 @@ from ship_sim_ros.physics.spectra import (
     spectral_moment,
     spectrum_by_name,
 )
-from ship_sim_ros.physics.waves import WaveField
+from ship_sim_ros.physics.sea.waves import WaveField
 
 HS, TP = 3.5, 9.0
 OMEGA_P = 2.0 * math.pi / TP

@@ -1,11 +1,11 @@
-"""The vectorisable cosine of physics.vector_math against libm, and its use in the regular-wave kernels."""
+"""The vectorisable cosine of physics.common.vector_math against libm, and its use in the regular-wave kernels."""
 
 import math
 
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.vector_math import COS_ARGUMENT_LIMIT, cos_array, expm1_array
+from ship_sim_ros.physics.common.vector_math import COS_ARGUMENT_LIMIT, cos_array, expm1_array
 
 
 @pytest.mark.parametrize("half_range", [1e-6, 1.0, math.pi, 30.0, 1e3, 1e5])

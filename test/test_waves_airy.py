@@ -1,4 +1,4 @@
-"""Physical checks of the linear (Airy) wave field in ship_sim_ros.physics.waves."""
+"""Physical checks of the linear (Airy) wave field in ship_sim_ros.physics.sea.waves."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ import pickle
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.constants import GRAVITY, RHO_SEAWATER
-from ship_sim_ros.physics.spectra import irregular_sea
-from ship_sim_ros.physics.waves import WaveField, encounter_frequency, wavenumber
+from ship_sim_ros.physics.common.constants import GRAVITY, RHO_SEAWATER
+from ship_sim_ros.physics.sea.spectra import irregular_sea
+from ship_sim_ros.physics.sea.waves import WaveField, encounter_frequency, wavenumber
 
 G = GRAVITY
 RHO = RHO_SEAWATER

@@ -3,9 +3,9 @@
 # Table 1 gives displacement 11276 t, draught 5.495 m, trim 0, VCG 12.22 m, LCG 63.82 m, GM 1.54 m, radii of
 # gyration 8.07 / 37 / 37 m, twin rudders 3.35 m span x 2.025 m chord and twin propellers of 2 m.
 # Neither the breadth nor the lines are in the thesis. The hull is the `parametric` form of
-# ship_sim_ros.physics.hull.parametric_hull (superellipse sections, wide shallow transom, parallel midbody of
+# ship_sim_ros.physics.geometry.hull.parametric_hull (superellipse sections, wide shallow transom, parallel midbody of
 # 0.2 L), whose breadth, midship section exponent and midbody position were fitted by
-# ship_sim_ros.physics.hydrostatics.fit_parametric_hull so that, at T = 5.495 m and even keel,
+# ship_sim_ros.physics.vessel.hydrostatics.fit_parametric_hull so that, at T = 5.495 m and even keel,
 #   displacement 11276.0 t, LCB 63.82 m (= LCG, so trim 0) and GM 1.540 m with KG 12.22 m
 # (all to better than 0.01 %; test/test_hydrostatics_ships.py checks them to 1 %). The fitted breadth,
 # 25.09 m, gives L/B 5.38 and B/T 4.57, ro-ro-like values. The midship coefficient is lower (about 0.89) than

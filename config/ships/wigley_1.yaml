@@ -1,7 +1,7 @@
 # Journée (1992) Wigley model 1: L = 3 m, in fresh water. TU Delft Ship Hydromechanics Laboratory report 909,
 # "Experiments and calculations on four Wigley hullforms". Half-breadth
 #   y = B/2 [(1 - zeta^2)(1 - xi^2)(1 + c1 xi^2 + c2 xi^4) + c3 zeta^2 (1 - zeta^8)(1 - xi^2)^4],
-# xi = 2x/L, zeta = z/T (zeta = -1 at the keel). Coefficients as in ship_sim_ros.physics.hull.WIGLEY_FORMS.
+# xi = 2x/L, zeta = z/T (zeta = -1 at the keel). Coefficients as in ship_sim_ros.physics.geometry.hull.WIGLEY_FORMS.
 # The mass is rho times the volume of the analytic form (the test checks the mesh against it); KG and the radii
 # of gyration are assumed (the head-sea tests do not depend on them much): KG 0.5 T, which keeps GM > 0,
 # k_xx 0.35 B, k_yy = k_zz 0.25 L.

@@ -22,12 +22,12 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from ..physics.dynamics import Gravity, Simulation, dof_indices
-from ..physics.froude_krylov import FroudeKrylovRestoring
-from ..physics.hydrostatics import HydrostaticModel, gz_curve
-from ..physics.model import ModelOptions, build_wave_induced_model
-from ..physics.ship import Ship
-from ..physics.waves import WaveField
+from ..physics.dynamics.assembly import ModelOptions, build_wave_induced_model
+from ..physics.dynamics.rigid_body import Gravity, Simulation, dof_indices
+from ..physics.hydrodynamics.froude_krylov import FroudeKrylovRestoring
+from ..physics.sea.waves import WaveField
+from ..physics.vessel.hydrostatics import HydrostaticModel, gz_curve
+from ..physics.vessel.ship import Ship
 from .linear import hydrostatic_stiffness
 
 __all__ = ["DecayResult", "decay_analysis", "simulate_decay", "roll_restoring_energy",

@@ -7,10 +7,10 @@ For a regular wave of frequency ω from relative heading μ, at speed U and enco
     [−ω_e² (M + A(ω_e)) − iω_e B(ω_e) + C] X = F_FK + F_D,
 
 with the same ingredients as the time-domain model, so that both agree for small waves:
-- ``M`` the rigid-body mass matrix at G, ``A``, ``B`` the strip-theory coefficients (:mod:`..physics.strip_theory`);
+- ``M`` the rigid-body mass matrix at G, ``A``, ``B`` the strip-theory coefficients (``hydrodynamics.strip_theory``);
 - ``C`` the hydrostatic stiffness, by finite differences of the very pressure integration of the simulation;
 - ``F_FK`` the Froude-Krylov load, the incident-wave pressure ``ρ g e^{kz} e^{ik·r}`` integrated over the mean
-  wetted mesh; ``F_D`` the strip-theory diffraction (:func:`..physics.diffraction.diffraction_transfer`);
+  wetted mesh; ``F_D`` the strip-theory diffraction (:func:`..physics.hydrodynamics.diffraction.diffraction_transfer`);
 - roll damping a fraction ζ of critical, ``B44 = 2ζ sqrt(C44 (I44 + A44))``, 10 % by default as in the thesis
   (Koskinen 2012, §5.1), in place of the potential roll damping.
 """
@@ -22,14 +22,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..physics.diffraction import diffraction_transfer
-from ..physics.dynamics import Gravity
-from ..physics.froude_krylov import FroudeKrylovRestoring
-from ..physics.hydrostatics import Equilibrium, HydrostaticModel
-from ..physics.kinematics import rotation_matrix
-from ..physics.ship import Ship
-from ..physics.strip_theory import StripTheory
-from ..physics.waves import WaveField, wavenumber
+from ..physics.common.kinematics import rotation_matrix
+from ..physics.dynamics.rigid_body import Gravity
+from ..physics.hydrodynamics.diffraction import diffraction_transfer
+from ..physics.hydrodynamics.froude_krylov import FroudeKrylovRestoring
+from ..physics.hydrodynamics.strip_theory import StripTheory
+from ..physics.sea.waves import WaveField, wavenumber
+from ..physics.vessel.hydrostatics import Equilibrium, HydrostaticModel
+from ..physics.vessel.ship import Ship
 
 __all__ = ["LinearResponse", "hydrostatic_stiffness", "froude_krylov_transfer", "linear_response"]
 

@@ -29,9 +29,9 @@ command is evaluated once per step and the steering gear (:class:`RudderActuator
 The integrator is compiled with numba (``njit(cache=True)``, no fastmath). Per-call Python overhead dominated its
 profile: about 33 µs per derivative evaluation (three force-model calls, their small numpy arrays and dataclasses),
 four of them per RK4 step. The force formulas are therefore numba kernels in the physics modules
-(:func:`~ship_sim_ros.physics.manoeuvring.hull_load_kernel`,
-:func:`~ship_sim_ros.physics.propeller.propeller_load_kernel`, :func:`~ship_sim_ros.physics.rudder.rudder_load_kernel`,
-:func:`~ship_sim_ros.physics.rudder.steering_gear_step`), which the force-model classes call as well, fed with the
+(:func:`~ship_sim_ros.physics.manoeuvring.hull_forces.hull_load_kernel`,
+:func:`~..manoeuvring.propeller.propeller_load_kernel`, :func:`~..manoeuvring.rudder.rudder_load_kernel`,
+:func:`~..manoeuvring.rudder.steering_gear_step`), which the force-model classes call as well, fed with the
 force models' own :meth:`kernel_arguments`; :func:`_rk4_step` is one compiled RK4 step. For the standard schedules
 (:func:`constant_rudder`, :class:`ZigzagSchedule`) and the plain :class:`RudderActuator`, the whole loop, with the
 schedule, the steering gear and the finite-state check, runs compiled (:func:`_run_compiled`); any other schedule
@@ -39,7 +39,7 @@ callable (or actuator class) is called from Python once per step around the same
 results. The kernels take their data as tuples of floats (the parameter classes' ``kernel_data``) rather than
 arrays: compiled code passes tuples by value, while every array argument costs reference counting on each call,
 which was about half the cost of the loop. Numba's on-disk cache does not notice edits of kernels in other files (see
-:mod:`ship_sim_ros.physics.manoeuvring`).
+:mod:`ship_sim_ros.physics.manoeuvring.hull_forces`).
 """
 
 from __future__ import annotations
@@ -51,21 +51,27 @@ from dataclasses import dataclass, field, replace
 import numba
 import numpy as np
 
-from ..physics.dynamics import Simulation, SimulationResult
-from ..physics.manoeuvring import (
+from ..physics.dynamics.assembly import ModelOptions, build_model
+from ..physics.dynamics.assembly import self_propulsion_revolutions as physics_self_propulsion_revolutions
+from ..physics.dynamics.rigid_body import Simulation, SimulationResult
+from ..physics.hydrodynamics.strip_theory import default_frequency_grid
+from ..physics.manoeuvring.hull_forces import (
     KINEMATICS_MIN_SPEED,
     HullManoeuvringForce,
     MMGHullCoefficients,
     hull_load_kernel,
     mmg_kinematics_kernel,
 )
-from ..physics.model import ModelOptions, build_model
-from ..physics.model import self_propulsion_revolutions as physics_self_propulsion_revolutions
-from ..physics.propeller import PropellerForce, PropellerParameters, propeller_load_kernel, propeller_wake
-from ..physics.rudder import RudderActuator, RudderForce, RudderParameters, rudder_load_kernel, steering_gear_step
-from ..physics.ship import Ship
-from ..physics.strip_theory import default_frequency_grid
-from ..physics.waves import WaveField
+from ..physics.manoeuvring.propeller import PropellerForce, PropellerParameters, propeller_load_kernel, propeller_wake
+from ..physics.manoeuvring.rudder import (
+    RudderActuator,
+    RudderForce,
+    RudderParameters,
+    rudder_load_kernel,
+    steering_gear_step,
+)
+from ..physics.sea.waves import WaveField
+from ..physics.vessel.ship import Ship
 
 __all__ = [
     "TurningCircleMeasures",
@@ -599,7 +605,7 @@ def self_propulsion_revolutions(coefficients: MMGManoeuvringModel, speed: float 
                                 bracket: tuple[float, float] = (1e-3, 1e3)) -> float:
     """Propeller revolutions [1/s] for which the ship is in surge equilibrium at ``speed`` (default: approach).
 
-    The 3-DOF model's force models handed to :func:`ship_sim_ros.physics.model.self_propulsion_revolutions`,
+    The 3-DOF model's force models handed to :func:`ship_sim_ros.physics.dynamics.assembly.self_propulsion_revolutions`,
     which solves ``X_H(U) + (1 − t_P) ρ n² D⁴ K_T(J) + X_R(δ = 0) = 0`` for n.
     """
     u = coefficients.approach_speed if speed is None else float(speed)
@@ -643,7 +649,7 @@ def simulate_manoeuvre(ship: Ship, speed: float, *, turning_circle: float | None
                        zigzag: float | None = None, model: str = "6dof", dt: float | None = None,
                        max_duration: float | None = None, t_execute: float = 0.0,
                        options: ModelOptions | None = None) -> ManoeuvreRun:
-    """A turning circle or zig-zag (IMO MSC.137(76)) in calm water with the unified model of ``physics.model``.
+    """A turning circle or zig-zag (IMO MSC.137(76)) in calm water with the unified model (``dynamics.assembly``).
 
     Args:
         ship: a ship with a ``manoeuvring`` block.

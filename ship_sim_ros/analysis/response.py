@@ -14,12 +14,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..physics.autopilot import AutopilotController, HeadingAutopilot
-from ..physics.dynamics import ForceModel, Simulation
-from ..physics.hydrostatics import Equilibrium
-from ..physics.model import MODELS, ModelOptions, build_wave_induced_model
-from ..physics.ship import Ship
-from ..physics.waves import WaveField, encounter_frequency, wavenumber
+from ..physics.control.autopilot import AutopilotController, HeadingAutopilot
+from ..physics.dynamics.assembly import MODELS, ModelOptions, build_wave_induced_model
+from ..physics.dynamics.rigid_body import ForceModel, Simulation
+from ..physics.sea.waves import WaveField, encounter_frequency, wavenumber
+from ..physics.vessel.hydrostatics import Equilibrium
+from ..physics.vessel.ship import Ship
 
 __all__ = ["MotionStatistics", "RegularWaveResponse", "IrregularResponse", "motion_statistics",
            "regular_wave_response", "irregular_response"]
@@ -101,7 +101,7 @@ def regular_wave_response(ship: Ship, omega: float, relative_heading: float, amp
                           tolerance: float = 0.01, negligible: float = 0.01) -> RegularWaveResponse:
     """Run a regular-wave simulation to a periodic state and return its motion statistics.
 
-    ``model`` is one of ``physics.model.MODELS``; in 5dof and 6dof the autopilot holds the initial heading, with
+    ``model`` is one of ``dynamics.assembly.MODELS``; in 5dof and 6dof the autopilot holds the initial heading, with
     ``autopilot_gains`` (c1, c2 [s]), by default the thesis's 0.88 and 0.85 s (Koskinen 2012, §5).
     ``blocked_dofs`` overrides the model's held DOFs.
 

@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..physics.waves import wavenumber
+from ..physics.sea.waves import wavenumber
 from .linear import linear_response
 from .response import regular_wave_response
 
@@ -116,7 +116,7 @@ def sspa_time_job(job: Mapping) -> dict[str, float]:
     ``amplitude_m``, ``dt``; optional ``max_duration_s``. The autopilot gains follow
     :func:`scheduled_autopilot_gains` at the job's Froude number.
     """
-    from ..ship_file import load_ship
+    from ..io.ship_file import load_ship
 
     ship = load_ship(job["ship"])
     froude = float(job["speed_mps"]) / math.sqrt(ship.gravity * ship.length)
@@ -223,8 +223,8 @@ def run_validation(out_dir: Path, *, campaign_options: Mapping | None = None) ->
     """Run both campaigns, write CSV tables, PNG figures and ``report.md`` into ``out_dir``."""
     import time
 
-    from ..config import package_config_dir
-    from ..ship_file import load_ship
+    from ..io.config import package_config_dir
+    from ..io.ship_file import load_ship
     from .campaign import file_digest, run_campaign
 
     start = time.perf_counter()

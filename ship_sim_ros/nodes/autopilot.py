@@ -5,7 +5,7 @@ Usage (defaults in config/autopilot.yaml)::
     ros2 run ship_sim_ros autopilot --ros-args -r __ns:=/ship1 --params-file config/autopilot.yaml \
         -p heading_setpoint_deg:=30.0
 
-The control law is :class:`ship_sim_ros.physics.autopilot.HeadingAutopilot` (δ = c1 e + c2 r + c_i ∫e, e the
+The control law is :class:`ship_sim_ros.physics.control.autopilot.HeadingAutopilot` (δ = c1 e + c2 r + c_i ∫e, e the
 wrapped heading error, positive δ = starboard turn), fed with ``heading`` (std_msgs/Float64, ENU yaw) and the
 yaw rate ``twist.twist.angular.z`` (geometry_msgs/TwistStamped, body frame). It publishes ``rudder/command``
 (std_msgs/Float64, rad):
@@ -33,7 +33,7 @@ import math
 import sys
 from typing import Any
 
-from ..physics.autopilot import HeadingAutopilot
+from ..physics.control.autopilot import HeadingAutopilot
 from .node_support import (
     Param,
     ParameterError,

@@ -5,7 +5,7 @@ Usage (defaults in config/simulator.yaml)::
     ros2 run ship_sim_ros simulator --ros-args -r __ns:=/ship1 --params-file config/simulator.yaml \
         -p scenario:=config/scenarios/default.yaml -p mode:=fast
 
-It builds the scenario's simulation (:func:`ship_sim_ros.scenario.build_simulation`, control mode forced to
+It builds the scenario's simulation (:func:`ship_sim_ros.io.scenario.build_simulation`, control mode forced to
 ``external``: the rudder follows ``rudder/command``) with the time step ``dt`` and integrates it with fixed RK4
 steps, paced in ``realtime``, at ``real_time_factor`` (``rtf``) or as fast as possible (``fast``). Every message
 is stamped with sim time (0 at the start). Topics are relative, so a namespace applies; ``/clock`` is absolute.
@@ -61,10 +61,11 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..config import ConfigError, resolve_config_path
-from ..physics.dynamics import SimulationDiverged
-from ..physics.kinematics import rotation_matrix
-from ..physics.waves import wavenumber
+from ..io.config import ConfigError, resolve_config_path
+from ..physics.common.kinematics import rotation_matrix
+from ..physics.dynamics.rigid_body import SimulationDiverged
+from ..physics.sea.waves import wavenumber
+from ..runtime.pacing import MODES, Schedule, pace_factor, paced_wait
 from .live_view import LIVE_VIEW_PARAMETERS, LiveView
 from .node_support import (
     Param,
@@ -78,11 +79,10 @@ from .node_support import (
     warn_unknown_parameters,
     watch_parameters,
 )
-from .pacing import MODES, Schedule, pace_factor, paced_wait
 from .process_exit import exit_now
 
 if TYPE_CHECKING:
-    from ..scenario import ScenarioSimulation
+    from ..io.scenario import ScenarioSimulation
 
 __all__ = ["MODES", "PARAMETERS", "Lockstep", "SimulatorNode", "main", "quaternion_from_euler", "stamp_nanoseconds",
            "time_message", "wrap_heading"]
@@ -869,7 +869,7 @@ def build_simulator(node: Any) -> SimulatorNode:
     values = declare_parameters(node, PARAMETERS, runtime_changes=True)
     warn_unknown_parameters(node, PARAMETERS)
     expand_subscriptions(node, values["wait_for_subscribers"], [])  # the names checked before the model is built
-    from ..scenario import build_simulation, load_scenario  # scipy: imported once the parameters are known good
+    from ..io.scenario import build_simulation, load_scenario  # scipy: imported once the parameters are known good
 
     scenario_path = resolve_config_path(values["scenario"])
     if not Path(scenario_path).is_file():

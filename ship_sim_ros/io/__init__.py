@@ -1,0 +1,3 @@
+"""Reading and validating files: YAML with one-line errors, ship files and scenarios.
+
+Physics takes typed objects only."""

@@ -1,0 +1,1 @@
+"""Process launchers: the demo (simulator, autopilot and recorder as three processes)."""

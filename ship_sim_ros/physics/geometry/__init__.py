@@ -1,0 +1,1 @@
+"""Hull geometry: sections, the triangle mesh and the immersed-section properties."""

@@ -1,0 +1,252 @@
+"""Strip theory: 3D added mass and damping from 2D Lewis-form sections (Salvesen, Tuck & Faltinsen 1970).
+
+The 2D coefficients of every section (:mod:`.sections`, Ursell-Tasai on Lewis forms, de Jong 1973) are
+tabulated once on a frequency grid and integrated along the hull. With ``∫`` over the length, x from G, roll
+coefficients about G, and ``ω`` the encounter frequency, Salvesen, Tuck & Faltinsen (1970, Table 1; no
+transom terms) give, from the zero-speed integrals ``A⁰``, ``B⁰``:
+
+    A22 = ∫a22                        B22 = ∫b22
+    A24 = A42 = ∫a24                  B24 = B42 = ∫b24
+    A44 = ∫a44                        B44 = ∫b44
+    A33 = ∫a33                        B33 = ∫b33
+    A35 = −∫x a33 − U/ω² B33⁰          B35 = −∫x b33 + U A33⁰
+    A53 = −∫x a33 + U/ω² B33⁰          B53 = −∫x b33 − U A33⁰
+    A55 = ∫x² a33 + U²/ω² A33⁰         B55 = ∫x² b33 + U²/ω² B33⁰
+    A26 = ∫x a22 + U/ω² B22⁰           B26 = ∫x b22 − U A22⁰
+    A62 = ∫x a22 − U/ω² B22⁰           B62 = ∫x b22 + U A22⁰
+    A46 = ∫x a24 + U/ω² B24⁰           B46 = ∫x b24 − U A24⁰
+    A64 = ∫x a24 − U/ω² B24⁰           B64 = ∫x b24 + U A24⁰
+    A66 = ∫x² a22 + U²/ω² A22⁰         B66 = ∫x² b22 + U²/ω² B22⁰
+
+STF's axes are ours (x forward, y port, z up; pitch positive bow down, yaw positive bow to port), so the signs
+carry over. Surge has no strip-theory coefficients.
+
+Section geometry comes from the hull at its calm-water equilibrium: at each station the waterline breadth, the
+draught below the local waterline and the immersed area (whose coefficient σ = S/(BT) fixes the Lewis form).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+import pickle
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..vessel.hydrostatics import Equilibrium, HydrostaticModel
+from ..vessel.ship import Ship
+from .sections import infinite_frequency_added_mass, lewis_coefficients, section_coefficients, transfer_roll_reference
+
+__all__ = ["SectionGeometry", "section_geometry", "SectionTables", "StripTheory", "default_frequency_grid"]
+
+_KINDS = ("a22", "b22", "a33", "b33", "a44", "b44", "a24", "b24")
+
+
+@dataclass(frozen=True)
+class SectionGeometry:
+    """Immersed section properties at the calm waterline, per station.
+
+    Attributes:
+        x: (S,) longitudinal positions from G [m] (body frame).
+        breadth: (S,) waterline breadths [m].
+        draught: (S,) draughts below the local waterline [m].
+        area: (S,) immersed areas [m²].
+        centroid_depth: (S,) depth of the immersed area's centroid below the waterline [m] (>= 0).
+        waterline_height_of_g: height of G above the calm waterline [m] (the roll reference of the 2D data is
+            moved there).
+    """
+
+    x: np.ndarray
+    breadth: np.ndarray
+    draught: np.ndarray
+    area: np.ndarray
+    centroid_depth: np.ndarray
+    waterline_height_of_g: float
+
+    @property
+    def area_coefficient(self) -> np.ndarray:
+        bt = self.breadth * self.draught
+        return np.divide(self.area, bt, out=np.full_like(bt, math.pi / 4), where=bt > 0)
+
+
+def section_geometry(ship: Ship, equilibrium: Equilibrium | None = None) -> SectionGeometry:
+    """Sections of ``ship`` cut at its calm-water equilibrium waterline (trim included, heel ignored)."""
+    eq = equilibrium or HydrostaticModel(ship).equilibrium()
+    g = ship.centre_of_gravity
+    x_body = ship.hull.stations - g[0]
+    # Height of the waterline above the keel at each station: G is at eq.z above the calm surface.
+    immersed = ship.hull.immersed_sections(g[2] - eq.z + x_body * math.tan(eq.pitch))
+    breadth, draught, area, centroid = immersed.breadth, immersed.draught, immersed.area, immersed.centroid_depth
+    return SectionGeometry(x_body, breadth, draught, area, centroid, float(eq.z))
+
+
+def default_frequency_grid(ship: Ship, n: int = 200) -> np.ndarray:
+    """``n`` frequencies up to ω' = ω sqrt(B/2g) = 4 (where the 2D solution is still converged), from 0.02
+    times that [rad/s]."""
+    omega_max = 4.0 * math.sqrt(2.0 * ship.gravity / ship.breadth)
+    return np.linspace(0.02 * omega_max, omega_max, n)
+
+
+@dataclass(frozen=True)
+class SectionTables:
+    """2D coefficients of every section on a frequency grid, roll terms about G, and their x-derivatives.
+
+    ``values[kind]`` is (S, W) for kind in a22, b22, a33, b33, a44, b44, a24, b24; ``infinite`` holds the
+    ω → ∞ added masses (S,) of a22, a33, a44, a24 (about G).
+    """
+
+    omega: np.ndarray
+    geometry: SectionGeometry
+    values: dict[str, np.ndarray]
+    infinite: dict[str, np.ndarray]
+
+
+def _compute_tables(ship: Ship, omega: np.ndarray, geometry: SectionGeometry) -> SectionTables:
+    geo = geometry
+    live = (geo.breadth > 1e-6 * ship.breadth) & (geo.draught > 1e-6 * ship.draught)
+    values = {kind: np.zeros((geo.x.size, omega.size)) for kind in _KINDS}
+    infinite = {kind: np.zeros(geo.x.size) for kind in ("a22", "a33", "a44", "a24")}
+    if np.any(live):
+        coeffs = section_coefficients(geo.breadth[live], geo.draught[live], geo.area_coefficient[live], omega,
+                                      rho=ship.rho, gravity=ship.gravity)
+        z_g = geo.waterline_height_of_g
+        for kind in ("a22", "b22", "a33", "b33"):
+            values[kind][live] = getattr(coeffs, kind)
+        for c in ("a", "b"):
+            c24, c44 = transfer_roll_reference(getattr(coeffs, f"{c}22"), getattr(coeffs, f"{c}24"),
+                                               getattr(coeffs, f"{c}44"), z_g)
+            values[f"{c}24"][live], values[f"{c}44"][live] = c24, c44
+        inf = infinite_frequency_added_mass(lewis_coefficients(geo.breadth[live], geo.draught[live],
+                                                               geo.area_coefficient[live]), rho=ship.rho)
+        infinite["a22"][live], infinite["a33"][live] = inf.a22, inf.a33
+        a24, a44 = transfer_roll_reference(inf.a22, inf.a24, inf.a44, z_g)
+        infinite["a24"][live], infinite["a44"][live] = a24, a44
+    return SectionTables(omega, geo, values, infinite)
+
+
+def _cache_key(ship: Ship, omega: np.ndarray, geometry: SectionGeometry) -> str:
+    digest = hashlib.sha256()
+    for array in (omega, geometry.x, geometry.breadth, geometry.draught, geometry.area):
+        digest.update(np.ascontiguousarray(array, float).tobytes())
+    digest.update(repr((ship.rho, ship.gravity, geometry.waterline_height_of_g, "strip-v1")).encode())
+    return digest.hexdigest()[:32]
+
+
+def cache_directory() -> Path:
+    """Where section tables are cached: ``$SHIP_SIM_CACHE`` or ``~/.cache/ship_sim_ros``."""
+    return Path(os.environ.get("SHIP_SIM_CACHE", Path.home() / ".cache" / "ship_sim_ros"))
+
+
+class StripTheory:
+    """3D strip-theory coefficients of one ship (Salvesen, Tuck & Faltinsen 1970).
+
+    The section tables are cached on disk, keyed by the hull's immersed geometry, the frequency grid and the
+    water (so by the content of the ship file, not its name): a second start reuses them.
+    """
+
+    def __init__(self, ship: Ship, omega: np.ndarray | None = None, equilibrium: Equilibrium | None = None,
+                 use_cache: bool = True) -> None:
+        self.ship = ship
+        self.omega = default_frequency_grid(ship) if omega is None else np.asarray(omega, float)
+        geometry = section_geometry(ship, equilibrium)
+        self.tables = self._load_tables(geometry, use_cache)
+        self._x = geometry.x
+        self._integrals = {
+            (kind, power): np.trapezoid(self.tables.values[kind] * (self._x**power)[:, None], self._x, axis=0)
+            for kind in _KINDS for power in (0, 1, 2)
+        }
+        self._integrals_inf = {
+            (kind, power): float(np.trapezoid(self.tables.infinite[kind] * self._x**power, self._x))
+            for kind in ("a22", "a33", "a44", "a24") for power in (0, 1, 2)
+        }
+
+    def _load_tables(self, geometry: SectionGeometry, use_cache: bool) -> SectionTables:
+        if not use_cache:
+            return _compute_tables(self.ship, self.omega, geometry)
+        path = cache_directory() / f"sections-{_cache_key(self.ship, self.omega, geometry)}.pkl"
+        if path.is_file():
+            try:
+                with path.open("rb") as handle:
+                    return pickle.load(handle)
+            except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError):  # a stale or older cache
+                pass
+        tables = _compute_tables(self.ship, self.omega, geometry)
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            temporary = path.with_suffix(f".{os.getpid()}.tmp")
+            with temporary.open("wb") as handle:
+                pickle.dump(tables, handle)
+            temporary.replace(path)
+        except OSError:
+            pass
+        return tables
+
+    @property
+    def geometry(self) -> SectionGeometry:
+        return self.tables.geometry
+
+    def _interp(self, kind: str, power: int, omega: np.ndarray) -> np.ndarray:
+        return np.interp(omega, self.omega, self._integrals[(kind, power)])
+
+    def coefficients(self, omega: np.ndarray, speed: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+        """A(ω) and B(ω), each (W, 6, 6), at encounter frequencies ``omega`` (within the grid) and speed U."""
+        w = np.atleast_1d(np.asarray(omega, float))
+        if np.any(w < self.omega[0] * (1 - 1e-9)) or np.any(w > self.omega[-1] * (1 + 1e-9)):
+            raise ValueError(f"encounter frequencies must lie in [{self.omega[0]:.4g}, {self.omega[-1]:.4g}] rad/s "
+                             f"(the tabulated range), found [{w.min():.4g}, {w.max():.4g}]")
+        u = float(speed)
+        i = {k: self._interp(k, p, w) for k in _KINDS for p in (0,)}
+        x1 = {k: self._interp(k, 1, w) for k in _KINDS}
+        x2 = {k: self._interp(k, 2, w) for k in _KINDS}
+        A = np.zeros((w.size, 6, 6))
+        B = np.zeros((w.size, 6, 6))
+        uw = u / w**2
+        uw2 = u**2 / w**2
+        A[:, 1, 1], B[:, 1, 1] = i["a22"], i["b22"]
+        A[:, 1, 3] = A[:, 3, 1] = i["a24"]
+        B[:, 1, 3] = B[:, 3, 1] = i["b24"]
+        A[:, 3, 3], B[:, 3, 3] = i["a44"], i["b44"]
+        A[:, 2, 2], B[:, 2, 2] = i["a33"], i["b33"]
+        A[:, 2, 4] = -x1["a33"] - uw * i["b33"]
+        B[:, 2, 4] = -x1["b33"] + u * i["a33"]
+        A[:, 4, 2] = -x1["a33"] + uw * i["b33"]
+        B[:, 4, 2] = -x1["b33"] - u * i["a33"]
+        A[:, 4, 4] = x2["a33"] + uw2 * i["a33"]
+        B[:, 4, 4] = x2["b33"] + uw2 * i["b33"]
+        A[:, 1, 5] = x1["a22"] + uw * i["b22"]
+        B[:, 1, 5] = x1["b22"] - u * i["a22"]
+        A[:, 5, 1] = x1["a22"] - uw * i["b22"]
+        B[:, 5, 1] = x1["b22"] + u * i["a22"]
+        A[:, 3, 5] = x1["a24"] + uw * i["b24"]
+        B[:, 3, 5] = x1["b24"] - u * i["a24"]
+        A[:, 5, 3] = x1["a24"] - uw * i["b24"]
+        B[:, 5, 3] = x1["b24"] + u * i["a24"]
+        A[:, 5, 5] = x2["a22"] + uw2 * i["a22"]
+        B[:, 5, 5] = x2["b22"] + uw2 * i["b22"]
+        return A, B
+
+    def damping_infinity(self, speed: float = 0.0) -> np.ndarray:
+        """The part of B(ω) that does not vanish as ω → ∞: the ``±U A⁰(∞)`` speed terms."""
+        u = float(speed)
+        inf = self._integrals_inf
+        out = np.zeros((6, 6))
+        out[2, 4], out[4, 2] = u * inf[("a33", 0)], -u * inf[("a33", 0)]
+        out[1, 5], out[5, 1] = -u * inf[("a22", 0)], u * inf[("a22", 0)]
+        out[3, 5], out[5, 3] = -u * inf[("a24", 0)], u * inf[("a24", 0)]
+        return out
+
+    def added_mass_infinity_sections(self) -> np.ndarray:
+        """A∞ integrated directly from the closed-form ω → ∞ section added masses (zero-speed terms)."""
+        inf = self._integrals_inf
+        out = np.zeros((6, 6))
+        out[1, 1], out[2, 2], out[3, 3] = inf[("a22", 0)], inf[("a33", 0)], inf[("a44", 0)]
+        out[1, 3] = out[3, 1] = inf[("a24", 0)]
+        out[2, 4] = out[4, 2] = -inf[("a33", 1)]
+        out[4, 4] = inf[("a33", 2)]
+        out[1, 5] = out[5, 1] = inf[("a22", 1)]
+        out[3, 5] = out[5, 3] = inf[("a24", 1)]
+        out[5, 5] = inf[("a22", 2)]
+        return out

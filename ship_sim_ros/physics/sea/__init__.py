@@ -1,0 +1,1 @@
+"""The sea: regular and irregular Airy wave fields, wave spectra and the encounter helpers."""

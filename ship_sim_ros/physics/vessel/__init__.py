@@ -1,0 +1,1 @@
+"""The ship as typed specifications (mass, appendages, manoeuvring data) and its hydrostatics."""

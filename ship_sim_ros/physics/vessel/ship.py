@@ -1,0 +1,145 @@
+"""The ship: hull, mass properties, appendages and water density.
+
+This is the physics-side description; ``ship_sim_ros.io.config.load_ship`` builds it from a validated YAML file.
+Positions are in the hull frame (x from the aft perpendicular, z from the keel; docs/conventions.md).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..common.constants import GRAVITY
+from ..geometry.hull import Hull, TriangleMesh
+from ..manoeuvring.hull_forces import MMGHullCoefficients
+from ..manoeuvring.propeller import PropellerParameters
+from ..manoeuvring.rudder import DEFAULT_MAX_RUDDER_ANGLE, DEFAULT_MAX_RUDDER_RATE, RudderParameters
+
+__all__ = ["MassProperties", "Rudder", "Propeller", "BilgeKeel", "ManoeuvringParameters", "Ship"]
+
+
+@dataclass(frozen=True)
+class MassProperties:
+    """Rigid-body mass and inertia (Koskinen 2012, eq. 2: the mass matrix at G).
+
+    Attributes:
+        mass: [kg].
+        lcg: longitudinal centre of gravity from the AP [m].
+        tcg: transverse centre of gravity, positive to port [m].
+        kg: vertical centre of gravity above the keel [m].
+        radii_of_gyration: (k_xx, k_yy, k_zz) about G [m].
+    """
+
+    mass: float
+    lcg: float
+    tcg: float
+    kg: float
+    radii_of_gyration: tuple[float, float, float]
+
+    def mass_matrix(self) -> np.ndarray:
+        """The 6×6 rigid-body mass matrix at G, ``diag(m, m, m, m k_xx², m k_yy², m k_zz²)``."""
+        k = np.asarray(self.radii_of_gyration, float)
+        return np.diag(np.concatenate([np.full(3, self.mass), self.mass * k**2]))
+
+
+@dataclass(frozen=True)
+class Rudder:
+    """A movable rudder: span and chord [m], and the centre of its area in the hull frame [m]."""
+
+    span: float
+    chord: float
+    x: float
+    y: float
+    z: float
+
+    @property
+    def area(self) -> float:
+        return self.span * self.chord
+
+
+@dataclass(frozen=True)
+class Propeller:
+    """A propeller: diameter [m] and hub position in the hull frame [m]."""
+
+    diameter: float
+    x: float
+    y: float
+    z: float
+
+
+@dataclass(frozen=True)
+class BilgeKeel:
+    """A bilge keel pair: length and breadth [m], and its longitudinal extent start (from AP) [m]."""
+
+    length: float
+    breadth: float
+    x_start: float
+
+
+@dataclass(frozen=True)
+class ManoeuvringParameters:
+    """The MMG manoeuvring model of a ship (Yasukawa & Yoshimura 2015), as the ship file gives it.
+
+    Attributes:
+        hull: non-dimensional hull coefficients and added masses (captive-test data or Kijima's regression).
+        propeller: open-water curve, wake and thrust deduction, shared by every screw (diameter from the ship's
+            propellers).
+        rudder: rudder and hull-rudder interaction data, shared by every rudder (area, span, x_R, height and
+            lateral offsets from the ship's rudders).
+        revolutions: propeller revolutions [1/s]; ``None``: the self-propulsion point at the run's speed.
+        max_rudder_angle: steering-gear saturation [rad].
+        max_rudder_rate: steering-gear rate [rad/s] (``None``: instantaneous).
+        lateral_force_height: z above G of the centre of the lateral hull force [m] (Koskinen 2012, Fig. 8).
+        source: where the coefficients come from.
+    """
+
+    hull: MMGHullCoefficients
+    propeller: PropellerParameters
+    rudder: RudderParameters
+    revolutions: float | None = None
+    max_rudder_angle: float = DEFAULT_MAX_RUDDER_ANGLE
+    max_rudder_rate: float | None = DEFAULT_MAX_RUDDER_RATE
+    lateral_force_height: float = 0.0
+    source: str = ""
+
+
+@dataclass(frozen=True)
+class Ship:
+    """Everything the physics needs to know about one ship."""
+
+    name: str
+    hull: Hull
+    mass: MassProperties
+    rho: float
+    length: float
+    breadth: float
+    draught: float
+    depth: float
+    rudders: tuple[Rudder, ...] = ()
+    propellers: tuple[Propeller, ...] = ()
+    bilge_keels: tuple[BilgeKeel, ...] = ()
+    reference: dict[str, float] = field(default_factory=dict)
+    gravity: float = GRAVITY
+    roll_damping: dict | None = None
+    """Viscous roll damping settings (``ship_file`` validates them; ``physics.dynamics.assembly`` builds the force)."""
+    manoeuvring: ManoeuvringParameters | None = None
+    """The MMG hull, propeller and rudder model (``None``: the ship has none, so only the 3dof model runs)."""
+
+    @property
+    def centre_of_gravity(self) -> np.ndarray:
+        """G in the hull frame [m]."""
+        return np.array([self.mass.lcg, self.mass.tcg, self.mass.kg])
+
+    def body_mesh(self) -> TriangleMesh:
+        """The closed hull mesh in the body frame (origin at G)."""
+        return self.hull.mesh().translated(-self.centre_of_gravity)
+
+    @property
+    def midship_to_g(self) -> float:
+        """x_G: G forward of midships [m] (the MMG origin is midships, ``L/2`` from the AP)."""
+        return float(self.mass.lcg - 0.5 * self.length)
+
+    def speed_from_froude(self, froude: float) -> float:
+        """``U = Fn sqrt(g L)`` [m/s]."""
+        return float(froude * np.sqrt(self.gravity * self.length))
