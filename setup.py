@@ -27,10 +27,11 @@ setup(
         *config_files(),
     ],
     python_requires=">=3.10",
-    install_requires=["numpy>=1.24", "scipy>=1.10", "pyyaml>=6.0", "mcap>=1.1", "zstandard>=0.20",
-                      "dask>=2024.1", "distributed>=2024.1", "tqdm>=4.60", "matplotlib>=3.7",
-                      "numba>=0.59"],
-    extras_require={"test": ["pytest>=7", "rosbags>=0.10", "shipmmg>=0.0.11"]},
+    # The nodes and the physics need only these; the analysis extra adds the campaign runner (dask, tqdm) and the
+    # plots (matplotlib: ship-sim validate, the demo's time series). requirements.txt installs both extras.
+    install_requires=["numpy>=1.24", "scipy>=1.10", "pyyaml>=6.0", "mcap>=1.1", "zstandard>=0.20", "numba>=0.59"],
+    extras_require={"analysis": ["dask>=2024.1", "distributed>=2024.1", "tqdm>=4.60", "matplotlib>=3.7"],
+                    "test": ["pytest>=7", "rosbags>=0.10", "shipmmg>=0.0.11"]},
     zip_safe=True,
     maintainer="ship_sim_ros developers",
     maintainer_email="ship-sim-ros@example.org",
