@@ -8,7 +8,7 @@ growing forward-speed memory load would show), and the largest roll and pitch:
   ``ship-sim validate`` runs them (0.5° initial roll, autopilot gains scheduled with speed), dt 0.1 s;
 - ``config/scenarios/roro_irregular_beam.yaml`` (Hs 3 m, Fn 0.21, beam seas), at its own step.
 
-Target (issue Step 8): every run completes, and the mean pitch of the last hour is within 0.1° of the first.
+Target: every run completes, and the mean pitch of the last hour is within 0.1° of the first.
 
     python benchmarks/bench_long_runs.py [--duration 10800] [--models 5dof,3dof] [--irregular-models 3dof,5dof,6dof]
         [--tests 22,49] [--workers 2] [--json]

@@ -3,7 +3,7 @@
 Prints: the 2D section tables for 41 sections at 200 frequencies (cold and from the disk cache), the 3D
 strip integration and the retardation functions; then the memory force per evaluation and per RK4 step
 (four evaluations) at dt = 0.05 s, with its history length.
-Target (issue step 2): the whole pre-computation under 2 s.
+Target: the whole pre-computation under 2 s.
 
     python benchmarks/bench_radiation.py [--json]
 """
@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import tempfile
 import time
 from pathlib import Path
@@ -23,7 +22,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def measure() -> dict:
-    os.environ["SHIP_SIM_CACHE"] = tempfile.mkdtemp(prefix="ship-sim-bench-")
+    cache_dir = Path(tempfile.mkdtemp(prefix="ship-sim-bench-"))  # cold, then from this disk cache
     from ship_sim_ros.io.ship_file import load_ship
     from ship_sim_ros.physics.dynamics.assembly import wave_frequency_corner, zero_speed_retardation
     from ship_sim_ros.physics.hydrodynamics.radiation import MemoryForce
@@ -32,13 +31,13 @@ def measure() -> dict:
     ship = load_ship(ROOT / "config" / "ships" / "sspa2733_roro.yaml")
     speed = ship.speed_from_froude(0.21)
     start = time.perf_counter()
-    strip = StripTheory(ship)
+    strip = StripTheory(ship, cache_dir=cache_dir)
     tables = time.perf_counter() - start
     start = time.perf_counter()
     retardation = zero_speed_retardation(strip)
     kernels = time.perf_counter() - start
     start = time.perf_counter()
-    StripTheory(ship)
+    StripTheory(ship, cache_dir=cache_dir)
     cached = time.perf_counter() - start
     memory = MemoryForce(retardation, 0.05, forward_speed=speed, corner=wave_frequency_corner(strip))
     state = np.zeros(12)

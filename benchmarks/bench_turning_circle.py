@@ -3,7 +3,7 @@
 Prints, for each time step asked for (default: the bench's 0.1 s and the earlier 0.05 s), our warm run time (best
 of the repetitions), our first call in this process (numba compilation on a cold cache, or loading numba's on-disk
 cache), shipmmg's time (scipy RK45 at its default tolerances), the speed ratio shipmmg / ours and the largest
-distance between the two midship tracks over L. Target (issue "Step 7: Speed"): ratio ≥ 5 with the tracks within
+distance between the two midship tracks over L. Target: ratio ≥ 5 with the tracks within
 1 % of L. Needs ``pip install shipmmg``.
 
     python benchmarks/bench_turning_circle.py [--json] [--dt 0.1 0.05] [--repeats 5]

@@ -1,4 +1,4 @@
-"""``ship-sim bench``: the speed measurements of the project, printed (issue "Step 7"; benchmarks/ runs them too).
+"""``ship-sim bench``: the speed measurements of the project, printed (benchmarks/ runs them too).
 
 Cases, each timed with this process pinned to one core (:func:`pin_to_one_core`), with the best of a few
 repetitions where it is short:
@@ -38,8 +38,10 @@ __all__ = ["real_time_factor", "turning_circle_against_shipmmg", "startup_time",
 
 def real_time_factor(sea: str = "regular", duration: float = 120.0, warmup: float = 10.0) -> dict[str, float]:
     """Case (a) (``sea="regular"``) or (b) (``sea="irregular"``): RTF of the 5-DOF ro-ro at dt 0.05 s."""
+    from .io.cache import default_cache_directory
     from .io.config import package_config_dir
     from .io.ship_file import load_ship
+    from .physics.common.kinematics import initial_state
     from .physics.control.autopilot import AutopilotController, HeadingAutopilot
     from .physics.dynamics.assembly import build_model
     from .physics.dynamics.rigid_body import Simulation
@@ -53,10 +55,9 @@ def real_time_factor(sea: str = "regular", duration: float = 120.0, warmup: floa
     else:
         waves = irregular_sea("jonswap", 3.0, 10.0, math.radians(90.0), spreading_s=10.0, n_components=100, seed=1)
     dt = 0.05
-    built = build_model(ship, waves, speed, dt, "5dof")
+    built = build_model(ship, waves, speed, dt, "5dof", cache_dir=default_cache_directory())
     eq = built.equilibrium
-    state = np.zeros(12)
-    state[2], state[3], state[4], state[6] = eq.z, eq.roll, eq.pitch, speed
+    state = initial_state(eq, speed=speed)
     simulation = Simulation(built.dynamics, state, dt=dt,
                             controllers=[AutopilotController(HeadingAutopilot(), built.rudder)])
     for _ in range(int(warmup / dt)):
@@ -110,9 +111,10 @@ def turning_circle_against_shipmmg(duration: float = 80.0, dt: float = 0.1, repe
     about 7 ms; less when an earlier case of this process already loaded some of them); ``shipmmg_s``;
     ``speed_ratio`` (shipmmg / ours, warm); ``max_track_difference_per_L``; ``dt_s``.
     """
-    from .analysis.manoeuvres import MMGManoeuvringModel, constant_rudder, simulate_mmg_3dof
+    from .analysis.manoeuvres import MMGManoeuvringModel, simulate_mmg_3dof
     from .io.config import package_config_dir
     from .io.ship_file import load_ship
+    from .physics.control.schedules import constant_rudder
 
     try:
         import shipmmg.mmg_3dof as shipmmg_3dof

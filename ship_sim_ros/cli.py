@@ -9,13 +9,13 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
+from .io.cache import default_cache_directory
 from .io.config import ConfigError
 from .physics.dynamics.rigid_body import SimulationDiverged, SimulationResult
 
@@ -84,45 +84,14 @@ def _cmd_gz(args: argparse.Namespace) -> int:
     return 0
 
 
-def _response_summary(result: SimulationResult, z_equilibrium: float, start_time: float) -> dict[str, dict]:
-    window = result.times >= start_time
-    series = {
-        "heave_m": result.states[window, 2] - z_equilibrium,
-        "roll_deg": np.degrees(result.states[window, 3]),
-        "pitch_deg": np.degrees(result.states[window, 4]),
-    }
-    return {
-        name: {"mean": float(v.mean()), "min": float(v.min()), "max": float(v.max()),
-               "amp": float(0.5 * (v.max() - v.min())), "rms": float(np.sqrt(np.mean((v - v.mean()) ** 2)))}
-        for name, v in series.items()
-    }
-
-
-def _irregular_summary(result: SimulationResult, z_equilibrium: float, start_time: float,
-                       csv_path: Path | None) -> dict[str, dict]:
-    """Significant amplitudes, RMS, maxima and Welch spectra of heave, roll and pitch in an irregular sea."""
-    from .analysis.response import irregular_response
-
-    window = result.times >= start_time
-    if np.count_nonzero(window) < 32:
-        raise CliError(f"--transient-s {start_time}: leaves too short a record for irregular-sea statistics")
-    series = {"heave_m": result.states[window, 2] - z_equilibrium, "roll_deg": np.degrees(result.states[window, 3]),
-              "pitch_deg": np.degrees(result.states[window, 4])}
-    out, spectra = {}, {}
-    for name, values in series.items():
-        stats = irregular_response(result.times[window], values)
-        out[name] = {"significant_amplitude": stats.significant_amplitude, "rms": stats.rms, "max": stats.maximum,
-                     "mean": stats.mean, "spectrum_peak_rad_s": stats.peak_frequency}
-        spectra["omega_rad_s"] = stats.frequencies
-        spectra[f"S_{name}"] = stats.spectrum
-    if csv_path is not None:
-        spectrum_path = csv_path.with_name(csv_path.stem + "_spectra.csv")
-        spectrum_path.parent.mkdir(parents=True, exist_ok=True)
-        np.savetxt(spectrum_path, np.column_stack(list(spectra.values())), delimiter=",",
-                   header=",".join(f"{k} [unit^2 s/rad]" if k.startswith("S_") else k for k in spectra),
-                   comments="", fmt="%.9g")
-        out["spectra_csv"] = str(spectrum_path)
-    return out
+def _write_spectra_csv(csv_path: Path, spectra: dict[str, np.ndarray]) -> Path:
+    """The irregular-sea spectra beside the run's CSV, as ``<stem>_spectra.csv``."""
+    spectrum_path = csv_path.with_name(csv_path.stem + "_spectra.csv")
+    spectrum_path.parent.mkdir(parents=True, exist_ok=True)
+    np.savetxt(spectrum_path, np.column_stack(list(spectra.values())), delimiter=",",
+               header=",".join(f"{k} [unit^2 s/rad]" if k.startswith("S_") else k for k in spectra),
+               comments="", fmt="%.9g")
+    return spectrum_path
 
 
 def write_result_csv(path: Path, result: SimulationResult, z_equilibrium: float) -> None:
@@ -145,6 +114,7 @@ def write_result_csv(path: Path, result: SimulationResult, z_equilibrium: float)
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    from .analysis.response import irregular_summary, response_summary
     from .io.scenario import build_simulation, load_scenario
 
     scenario = load_scenario(args.scenario)
@@ -158,14 +128,20 @@ def _cmd_run(args: argparse.Namespace) -> int:
     summary = {
         "scenario": str(scenario.source), "ship": scenario.ship.name, "model": scenario.model,
         "duration_s": float(result.times[-1]), "time_step_s": scenario.time_step, "speed_mps": scenario.speed,
-        "responses": _response_summary(result, run.equilibrium.z, args.transient_s),
+        "responses": response_summary(result, run.equilibrium.z, args.transient_s),
     }
     if "rudder_angle" in result.signals:
         summary["max_rudder_deg"] = float(np.degrees(np.abs(result.signals["rudder_angle"]).max()))
         summary["max_heading_error_deg"] = float(np.degrees(np.abs(result.states[:, 5] - scenario.heading).max()))
     if scenario.sea.kind == "irregular":
-        summary["irregular"] = _irregular_summary(result, run.equilibrium.z, args.transient_s,
-                                                  Path(args.out) if args.out else None)
+        try:
+            irregular, spectra = irregular_summary(result, run.equilibrium.z, args.transient_s)
+        except ValueError as exc:
+            raise CliError(f"--transient-s {args.transient_s}: leaves too short a record for irregular-sea "
+                           "statistics") from exc
+        if args.out:
+            irregular["spectra_csv"] = str(_write_spectra_csv(Path(args.out), spectra))
+        summary["irregular"] = irregular
     if args.out:
         summary["csv"] = str(args.out)
     if args.json:
@@ -204,7 +180,7 @@ def _cmd_coefficients(args: argparse.Namespace) -> int:
     if np.any(omega <= 0):
         raise CliError(f"--omega: expected positive frequencies, found {omega.min()}")
     ship = load_ship(args.ship)
-    strip = StripTheory(ship)
+    strip = StripTheory(ship, cache_dir=default_cache_directory())
     speed = _ship_speed(ship, args.froude, None)
     added, damping = strip.coefficients(omega, speed)
     # Entries that vanish by symmetry come out at round-off level; print only those of physical size.
@@ -229,29 +205,10 @@ def _cmd_coefficients(args: argparse.Namespace) -> int:
     return 0
 
 
-def _time_response(job: tuple) -> dict:
-    """One regular-wave run of ``ship-sim rao --method time`` (a top-level function, for worker processes)."""
-    from .analysis.response import regular_wave_response
-    from .io.ship_file import load_ship
-
-    ship_path, omega, heading, amplitude, speed, model, dt = job
-    ship = load_ship(ship_path)
-    response = regular_wave_response(ship, omega, heading, amplitude, speed, model=model, dt=dt)
-    row = {"converged": response.converged, "duration_s": response.duration}
-    nondim = response.nondimensional()
-    for name, unit in (("heave", "m"), ("roll", "deg"), ("pitch", "deg")):
-        stats = getattr(response, name)
-        row.update({f"{name}_mean_{unit}": stats.mean, f"{name}_min_{unit}": stats.min,
-                    f"{name}_max_{unit}": stats.max, f"{name}_amp_{unit}": stats.amp,
-                    f"{name}_nondim": nondim[name]})
-    return row
-
-
 def _cmd_rao(args: argparse.Namespace) -> int:
-    from concurrent.futures import ProcessPoolExecutor
-
-    from .analysis.linear import linear_response
+    from .analysis.rao import rao_table
     from .io.ship_file import load_ship
+    from .physics.dynamics.assembly import MODELS
 
     omega = parse_float_list(args.omega, "--omega")
     if np.any(omega <= 0):
@@ -262,38 +219,13 @@ def _cmd_rao(args: argparse.Namespace) -> int:
         raise CliError(f"--heading-deg: expected a finite angle, found {args.heading_deg}")
     ship = load_ship(args.ship)
     speed = _ship_speed(ship, args.froude, args.speed_mps)
-    heading = math.radians(args.heading_deg)
-    rows = []
-    if args.method == "linear":
-        if args.model == "6dof":
-            raise CliError("--model 6dof: the linear method has no free-surge model; use --method time")
-        response = linear_response(ship, omega, heading, speed, model=args.model)
-        for n in range(omega.size):
-            k = response.wavenumber[n]
-            amp = {"heave": abs(response.motion[n, 2]) * args.amplitude_m,
-                   "roll": math.degrees(abs(response.motion[n, 3])) * args.amplitude_m,
-                   "pitch": math.degrees(abs(response.motion[n, 4])) * args.amplitude_m}
-            row = {}
-            for name, unit in (("heave", "m"), ("roll", "deg"), ("pitch", "deg")):
-                row.update({f"{name}_mean_{unit}": 0.0, f"{name}_min_{unit}": -amp[name],
-                            f"{name}_max_{unit}": amp[name], f"{name}_amp_{unit}": amp[name]})
-            row["heave_nondim"] = amp["heave"] / args.amplitude_m
-            row["roll_nondim"] = abs(response.motion[n, 3]) / k
-            row["pitch_nondim"] = abs(response.motion[n, 4]) / k
-            rows.append(row)
-    else:
-        if args.model != "3dof" and ship.manoeuvring is None:
-            raise CliError(f"--model {args.model}: ship '{ship.name}' has no manoeuvring block; use --model 3dof")
-        jobs = [(str(args.ship), float(w), heading, args.amplitude_m, speed, args.model, args.dt) for w in omega]
-        workers = max(1, min(len(jobs), args.workers or (os.cpu_count() or 1)))
-        if workers == 1:
-            rows = [_time_response(job) for job in jobs]
-        else:
-            with ProcessPoolExecutor(max_workers=workers) as pool:
-                rows = list(pool.map(_time_response, jobs))
-    for w, row in zip(omega, rows):
-        k = w**2 / ship.gravity
-        row.update({"omega": float(w), "encounter_omega": float(w - k * speed * math.cos(heading))})
+    definition = MODELS[args.model]
+    if args.method == "linear" and definition.free_surge:
+        raise CliError(f"--model {args.model}: the linear method has no free-surge model; use --method time")
+    if args.method == "time" and definition.manoeuvring and ship.manoeuvring is None:
+        raise CliError(f"--model {args.model}: ship '{ship.name}' has no manoeuvring block; use --model 3dof")
+    rows = rao_table(ship, omega, math.radians(args.heading_deg), args.amplitude_m, speed, method=args.method,
+                     model=args.model, dt=args.dt, workers=args.workers)
     keys = ["omega", "encounter_omega"] + [k for k in rows[0] if k not in ("omega", "encounter_omega")]
     summary = {"ship": ship.name, "method": args.method, "model": args.model, "heading_deg": args.heading_deg,
                "amplitude_m": args.amplitude_m, "speed_mps": speed, "rows": rows}
@@ -506,6 +438,8 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from .physics.dynamics.assembly import MODELS
+
     parser = argparse.ArgumentParser(prog="ship-sim", description="Ship motion in waves while manoeuvring "
                                      "(Koskinen 2012 unified model): offline tools.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -536,7 +470,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--froude", type=float, default=None, help="Froude number")
     p.add_argument("--speed-mps", type=float, default=None, help="speed [m/s] (instead of --froude)")
     p.add_argument("--method", choices=("time", "linear"), default="linear")
-    p.add_argument("--model", choices=("3dof", "5dof", "6dof"), default="3dof",
+    p.add_argument("--model", choices=tuple(MODELS), default="3dof",
                    help="3dof wave-induced, 5dof unified (surge held), 6dof (free surge; time method only)")
     p.add_argument("--dt", type=float, default=0.05, help="time step of the time method [s]")
     p.add_argument("--workers", type=int, default=None, help="parallel processes (default: one per core)")
@@ -573,7 +507,8 @@ def build_parser() -> argparse.ArgumentParser:
     speed = p.add_mutually_exclusive_group()
     speed.add_argument("--froude", type=float, default=None, help="approach Froude number")
     speed.add_argument("--speed-mps", type=float, default=None, help="approach speed [m/s]")
-    p.add_argument("--model", choices=("5dof", "6dof"), default="6dof",
+    p.add_argument("--model", choices=tuple(name for name, model in MODELS.items() if model.manoeuvring),
+                   default="6dof",
                    help="6dof: free surge, the ship slows in the turn (default); 5dof: speed held (thesis)")
     p.add_argument("--no-radiation", action="store_true",
                    help="no memory force: the MMG added masses alone (with radiation: the same at zero frequency, "

@@ -11,7 +11,8 @@ from ship_sim_ros.analysis.manoeuvres import MMGManoeuvringModel, simulate_mmg_3
 from ship_sim_ros.io.ship_file import load_ship
 from ship_sim_ros.physics.control.autopilot import HeadingAutopilot
 from ship_sim_ros.physics.manoeuvring.hull_forces import body_to_mmg
-from ship_sim_ros.physics.manoeuvring.rudder import DEFAULT_MAX_RUDDER_ANGLE, DEFAULT_MAX_RUDDER_RATE, RudderActuator
+from ship_sim_ros.physics.manoeuvring.rudder import RudderActuator
+from ship_sim_ros.physics.vessel.manoeuvring_data import DEFAULT_MAX_RUDDER_ANGLE, DEFAULT_MAX_RUDDER_RATE
 
 DEG = math.pi / 180.0
 
@@ -143,8 +144,6 @@ def test_anti_windup_bounds_and_freezes_the_integral():
     assert saturated.integral == pytest.approx(0.0)
     # The first step after the reversal: only this step's e dt in the integral, no wound-up lag.
     assert saturated.command(-1.0 * DEG, 0.0, 0.1) == pytest.approx(-(0.88 + 0.05 * 0.1) * DEG)
-    unbounded_growth = 1000 * 0.1 * 90.0 * DEG * 0.05
-    assert unbounded_growth > 35.0 * DEG  # without anti-windup the integral alone would have saturated the rudder
 
 
 def test_autopilot_steers_the_mmg_kvlcc2_to_a_new_heading(config_dir):

@@ -241,6 +241,29 @@ def test_file_digest(tmp_path):
         file_digest(tmp_path / "missing.yaml")
 
 
+def test_file_digest_of_a_source_folder_ignores_runtime_caches_but_not_edits(tmp_path):
+    """The validation salt hashes physics/: byte-code and numba cache files written by running the code must not
+    change it, while an edit of a module must."""
+    package = tmp_path / "physics"
+    (package / "sea").mkdir(parents=True)
+    module = package / "sea" / "waves.py"
+    module.write_text("OMEGA = 1.0\n")
+    (package / "data.csv").write_text("omega,amplitude\n1.0,2.0\n")
+    before = file_digest(package)
+    cache = package / "sea" / "__pycache__"
+    cache.mkdir()
+    (cache / "waves.cpython-311.pyc").write_bytes(b"\x00compiled")
+    (cache / "waves.encounter-42.py311.nbi").write_bytes(b"index")
+    (cache / "waves.encounter-42.py311.1.nbc").write_bytes(b"machine code")
+    (package / "stray.pyc").write_bytes(b"\x00")
+    assert file_digest(package) == before
+    module.write_text("OMEGA = 2.0\n")
+    assert file_digest(package) != before
+    module.write_text("OMEGA = 1.0\n")
+    (package / "data.csv").write_text("omega,amplitude\n1.0,2.5\n")
+    assert file_digest(package) != before  # the data files the code reads count too
+
+
 def test_bad_arguments(tmp_path):
     jobs = _jobs(tmp_path / "m", 2)
     with pytest.raises(ValueError, match="either scheduler or local_cluster"):

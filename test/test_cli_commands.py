@@ -117,8 +117,15 @@ def test_coefficients_csv_rows(capsys, config_dir):
     assert main(["coefficients", str(config_dir / "ships" / "box_barge.yaml"), "--omega", "0.5,1.0", "--csv"]) == 0
     lines = capsys.readouterr().out.strip().splitlines()
     assert lines[0] == "omega,i,j,dof_i,dof_j,added_mass,damping"
-    heave = [line.split(",") for line in lines[1:] if line.split(",")[1:3] == ["3", "3"]]
-    assert len(heave) == 2 and all(float(row[5]) > 0 and float(row[6]) > 0 for row in heave)
+    rows = [line.split(",") for line in lines[1:]]
+    entries = {(float(r[0]), int(r[1]), int(r[2])): (float(r[5]), float(r[6])) for r in rows}
+    # A box symmetric port-starboard and fore-aft, G amidships: every coupling but sway-roll vanishes by symmetry
+    # and is left out (Journée & Massie 2001, §6.3); at zero speed the matrices are symmetric (Timman & Newman 1962).
+    expected = {(2, 2), (2, 4), (4, 2), (3, 3), (4, 4), (5, 5), (6, 6)}
+    for omega in (0.5, 1.0):
+        assert {(i, j) for w, i, j in entries if w == omega} == expected
+        assert entries[(omega, 2, 4)] == pytest.approx(entries[(omega, 4, 2)], rel=1e-9)
+        assert entries[(omega, 3, 3)][1] > 0.0  # a heaving body radiates energy: B33 > 0
 
 
 def test_rao_linear_and_time_agree_for_a_small_head_wave(capsys, config_dir):

@@ -15,14 +15,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ship_sim_ros.analysis.manoeuvres import (
-    MMGManoeuvringModel,
-    ZigzagSchedule,
-    constant_rudder,
-    simulate_mmg_3dof,
-    zigzag_measures,
-)
+from ship_sim_ros.analysis.manoeuvres import MMGManoeuvringModel, simulate_mmg_3dof, zigzag_measures
 from ship_sim_ros.io.ship_file import load_ship
+from ship_sim_ros.physics.control.schedules import ZigzagSchedule, constant_rudder
 from ship_sim_ros.physics.manoeuvring.rudder import RudderActuator
 
 FIELDS = ("times", "x", "y", "heading", "u", "v", "r", "rudder", "command")

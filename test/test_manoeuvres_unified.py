@@ -18,12 +18,12 @@ import pytest
 
 from ship_sim_ros.analysis.manoeuvres import (
     MMGManoeuvringModel,
-    constant_rudder,
     simulate_manoeuvre,
     simulate_mmg_3dof,
     turning_circle_measures,
 )
 from ship_sim_ros.io.ship_file import load_ship
+from ship_sim_ros.physics.control.schedules import constant_rudder
 from ship_sim_ros.physics.dynamics.assembly import ModelOptions
 
 TURN = math.radians(35.0)

@@ -4,7 +4,7 @@ Sources of the reference values:
 
 * KVLCC2 (L7 model) MMG coefficients: Yasukawa & Yoshimura (2015), "Introduction of MMG standard method for ship
   maneuvering predictions", J. Mar. Sci. Technol. 20:37-52 ("Y&Y"), as transcribed in shipmmg's test fixture
-  (ShipMMG/shipmmg, tests/test_mmg_3dof.py) and in shared/notes/references.md; x'_P = −0.48 (public codes also use
+  (ShipMMG/shipmmg, tests/test_mmg_3dof.py) and in docs/references.md; x'_P = −0.48 (public codes also use
   −0.65 and −0.69), which matches the propeller position of config/ships/kvlcc2.yaml (0.175 m forward of the AP:
   (0.175 − 3.5)/7 = −0.475).
 * Turning indices of the KVLCC2 35° turn (Y&Y 2015, simulated, L7 model): advance ≈ 3.1 L and tactical diameter
@@ -31,9 +31,6 @@ from scipy.integrate import solve_ivp
 
 from ship_sim_ros.analysis.manoeuvres import (
     MMGManoeuvringModel,
-    ZigzagSchedule,
-    constant_rudder,
-    self_propulsion_revolutions,
     simulate_mmg_3dof,
     surge_force,
     turning_circle_measures,
@@ -41,11 +38,11 @@ from ship_sim_ros.analysis.manoeuvres import (
 )
 from ship_sim_ros.bench import shipmmg_parameters
 from ship_sim_ros.io.ship_file import load_ship
+from ship_sim_ros.physics.control.schedules import ZigzagSchedule, constant_rudder
 from ship_sim_ros.physics.dynamics.rigid_body import ShipDynamics, Simulation
 from ship_sim_ros.physics.manoeuvring.hull_forces import (
     MMG_SIGNS,
     HullManoeuvringForce,
-    MMGHullCoefficients,
     body_to_mmg,
     clarke_added_mass,
     hull_forces_mmg,
@@ -53,8 +50,9 @@ from ship_sim_ros.physics.manoeuvring.hull_forces import (
     mmg_kinematics,
     mmg_to_body,
 )
-from ship_sim_ros.physics.manoeuvring.propeller import PropellerForce, PropellerParameters
+from ship_sim_ros.physics.manoeuvring.propeller import PropellerForce
 from ship_sim_ros.physics.manoeuvring.rudder import RudderActuator, RudderForce, fujii_lift_gradient, rudder_inflow
+from ship_sim_ros.physics.vessel.manoeuvring_data import MMGHullCoefficients, PropellerParameters
 
 L, D, VOLUME, X_G, K_ZZ, RHO = 7.0, 0.46, 3.27, 0.25, 1.75, 1000.0  # Y&Y 2015 particulars; kvlcc2.yaml (fresh water)
 
@@ -185,7 +183,7 @@ def test_6dof_dynamics_with_blocked_dofs_reproduces_the_3dof_run(kvlcc2):
 # --- KVLCC2 against the literature and independent codes ------------------------------------------------------
 
 def test_yaml_revolutions_are_the_self_propulsion_point(kvlcc2):
-    n = self_propulsion_revolutions(kvlcc2)
+    n = kvlcc2.self_propulsion_revolutions()
     assert n == pytest.approx(kvlcc2.propeller_revolutions, rel=1e-3)
     assert surge_force(kvlcc2, kvlcc2.approach_speed, 17.95) > 0.5 * RHO * L * D * 1.179**2 * 0.022  # 17.95 rps
     straight = simulate_mmg_3dof(kvlcc2, constant_rudder(0.0), 60.0, 0.1)
@@ -293,8 +291,7 @@ def test_turning_trajectory_agrees_with_shipmmg(kvlcc2, x_g):
 @pytest.mark.parametrize("angle_deg", [10.0, 20.0])
 def test_zigzag_overshoots(kvlcc2, angle_deg):
     """IMO MSC.137(76): L/V = 7/1.179 = 5.9 s < 10 s, so the 10°/10° first overshoot must not exceed 10° and the
-    second 25°, and the 20°/20° first overshoot 25°. The heading record is checked against shipmmg driven by our
-    rate-limited rudder history (when shipmmg is installed)."""
+    second 25°, and the 20°/20° first overshoot 25° (the cross-check against shipmmg is the next test)."""
     angle = math.radians(angle_deg)
     result = simulate_mmg_3dof(kvlcc2, ZigzagSchedule(angle, angle), 110.0, 0.05)
     z = zigzag_measures(result.times, result.heading, angle)
@@ -306,10 +303,14 @@ def test_zigzag_overshoots(kvlcc2, angle_deg):
     port = simulate_mmg_3dof(kvlcc2, ZigzagSchedule(angle, angle, starboard_first=False), 55.0, 0.05)
     zp = zigzag_measures(port.times, port.heading, angle)
     assert zp.first_overshoot > 0 and port.heading[200] > 0
-    try:
-        shipmmg_3dof = pytest.importorskip("shipmmg.mmg_3dof")
-    except pytest.skip.Exception:
-        return
+
+
+@pytest.mark.parametrize("angle_deg", [10.0, 20.0])
+def test_zigzag_heading_agrees_with_shipmmg(kvlcc2, angle_deg):
+    """The zig-zag heading record and overshoots against shipmmg's independent implementation driven by our
+    rate-limited rudder history (skipped, and reported so, when shipmmg is not installed)."""
+    shipmmg_3dof = pytest.importorskip("shipmmg.mmg_3dof")
+    angle = math.radians(angle_deg)
     # shipmmg's model coincides with ours for x_G = 0 and its exponential wake (see the turning test).
     ship = replace(kvlcc2, propeller=replace(kvlcc2.propeller, wake_model="exponential"), x_g=0.0)
     duration, dt = 105.0, 0.05
@@ -346,7 +347,7 @@ def test_kijima_linear_derivatives_and_added_masses_near_kvlcc2_captive_data(kvl
 def test_kijima_hull_gives_a_plausible_kvlcc2_turn(kvlcc2, turn_35):
     empirical = kijima_hull_coefficients(L, 1.27, D, 0.810, VOLUME, resistance=0.022)
     ship = replace(kvlcc2, hull=empirical)
-    ship = replace(ship, propeller_revolutions=self_propulsion_revolutions(ship))
+    ship = replace(ship, propeller_revolutions=ship.self_propulsion_revolutions())
     result = simulate_mmg_3dof(ship, constant_rudder(math.radians(35.0)), 80.0, 0.05)
     x, y = result.positions_of(-ship.x_g)
     measures = turning_circle_measures(result.times, x, y, result.heading)

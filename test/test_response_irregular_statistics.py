@@ -37,10 +37,22 @@ def test_run_in_an_irregular_sea_reports_significant_amplitudes_and_spectra(conf
                             timeout=300)
     assert result.returncode == 0, result.stderr
     summary = json.loads(result.stdout)["irregular"]
+    record = np.genfromtxt(out, delimiter=",", names=True)
+    window = record["time_s"] >= 50.0
     for name in ("heave_m", "roll_deg", "pitch_deg"):
         stats = summary[name]
-        assert stats["significant_amplitude"] == pytest.approx(2.0 * stats["rms"])
-        assert stats["max"] > 0.0
+        x = record[name][window] - record[name][window].mean()
+        # The statistics describe the record written beside them: its RMS and largest excursion from the mean ...
+        assert stats["rms"] == pytest.approx(x.std(), rel=1e-3)
+        assert stats["max"] == pytest.approx(np.abs(x).max(), rel=1e-3)
+        # ... and the significant amplitude is the mean of the highest third of its zero-up-crossing amplitudes
+        # (Ochi 1998, ch. 3), within the scatter of a record of 9 to 17 cycles.
+        up = np.flatnonzero((x[:-1] < 0.0) & (x[1:] >= 0.0))
+        amplitudes = np.sort([0.5 * (x[a:b].max() - x[a:b].min()) for a, b in zip(up[:-1], up[1:])])[::-1]
+        highest_third = amplitudes[: max(1, amplitudes.size // 3)].mean()
+        assert stats["significant_amplitude"] == pytest.approx(highest_third, rel=0.2)
     assert summary["roll_deg"]["significant_amplitude"] > summary["pitch_deg"]["significant_amplitude"]  # beam seas
     spectra = np.loadtxt(summary["spectra_csv"], delimiter=",", skiprows=1)
     assert spectra.shape[1] == 4 and np.all(spectra[:, 1:] >= 0.0)
+    for column, name in enumerate(("heave_m", "roll_deg", "pitch_deg"), start=1):  # ∫S dω = σ² (one Welch segment)
+        assert np.trapezoid(spectra[:, column], spectra[:, 0]) == pytest.approx(summary[name]["rms"] ** 2, rel=0.15)

@@ -11,6 +11,7 @@ import pytest
 
 from ship_sim_ros.analysis.decay import decay_analysis, simulate_decay, single_dof_restoring_energy
 from ship_sim_ros.physics.dynamics.assembly import ModelOptions
+from ship_sim_ros.physics.vessel.ship import RollDampingSpecification
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -22,8 +23,7 @@ def test_round_trip_of_linear_and_quadratic_roll_damping(roro):
     omega = 2 * math.pi / 13.045  # undamped roll period of the restoring model (test_dynamics_calm_water)
     b1 = 2 * 0.02 * inertia * omega
     b2 = 0.5 * inertia
-    ship = dataclasses.replace(roro, roll_damping={"mode": "coefficients", "b1_Nms_per_rad": b1,
-                                                   "b2_Nms2_per_rad2": b2})
+    ship = dataclasses.replace(roro, roll_damping=RollDampingSpecification("coefficients", b1=b1, b2=b2))
     times, roll, stiffness = simulate_decay(ship, "roll", math.radians(15.0), 0.0, 400.0, dt=0.05,
                                             model_options=ModelOptions(radiation=False, diffraction=False),
                                             single_dof=True)
@@ -45,7 +45,8 @@ def test_ikeda_quadratic_decay_of_the_roro_returns_the_fitted_coefficients(roro)
     from ship_sim_ros.physics.dynamics.assembly import roll_damping_force
     from ship_sim_ros.physics.vessel.hydrostatics import HydrostaticModel
 
-    ship = dataclasses.replace(roro, roll_damping={"mode": "ikeda_quadratic", "amplitude_range_deg": (2.0, 16.0)})
+    ship = dataclasses.replace(roro, roll_damping=RollDampingSpecification(
+        "ikeda_quadratic", amplitude_range=(math.radians(2.0), math.radians(16.0))))
     force = roll_damping_force(ship, HydrostaticModel(ship).equilibrium(), 0.0, ship.mass.mass_matrix()[3, 3])
     times, roll, stiffness = simulate_decay(ship, "roll", math.radians(15.0), 0.0, 400.0, dt=0.05,
                                             model_options=ModelOptions(radiation=False, diffraction=False),

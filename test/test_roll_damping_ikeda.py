@@ -1,6 +1,6 @@
 """Ikeda roll damping: each component, the simplified method, the OG sign convention and the time-domain model.
 
-References (shared/notes/references.md, "Ikeda roll damping"):
+References (docs/references.md, "Ikeda roll damping"):
 - Ikeda, Himeno & Tanaka (1978), "A prediction method for ship roll damping", Report 405, Univ. Osaka Prefecture;
   Himeno (1981), "Prediction of ship roll damping - state of the art", Univ. Michigan report 239.
 - Kawahara, Maekawa & Ikeda (2009), "A simple prediction formula of roll damping of conventional cargo ships on
@@ -42,28 +42,27 @@ import pytest
 from ship_sim_ros.io.ship_file import load_ship
 from ship_sim_ros.physics.common.constants import GRAVITY, RHO_SEAWATER
 from ship_sim_ros.physics.geometry.hull import ParametricHullParameters, parametric_hull
+from ship_sim_ros.physics.geometry.sections import SectionGeometry, bilge_radius_estimate, section_geometry_from_hull
 from ship_sim_ros.physics.hydrodynamics.sections import section_coefficients
-from ship_sim_ros.physics.roll_damping.ikeda import (
-    KAWAHARA_RANGES,
-    IkedaRollDamping,
-    OutOfRangeError,
+from ship_sim_ros.physics.roll_damping.force import (
     RollDampingForce,
-    SectionGeometry,
+    fit_quadratic_damping,
+    roll_damping_from_specification,
+)
+from ship_sim_ros.physics.roll_damping.ikeda import (
+    IkedaRollDamping,
     bilge_keel_damping_sections,
-    bilge_radius_estimate,
     eddy_damping_sections,
     eddy_speed_factor,
-    fit_quadratic_damping,
     friction_damping,
     lift_damping,
-    section_geometry_from_hull,
-    simplified_ikeda,
     strip_theory_sway_roll_damping,
     strip_theory_wave_damping,
     wave_free_roll_axis,
     wave_speed_factor,
 )
-from ship_sim_ros.physics.vessel.ship import BilgeKeel
+from ship_sim_ros.physics.roll_damping.kawahara import KAWAHARA_RANGES, OutOfRangeError, simplified_ikeda
+from ship_sim_ros.physics.vessel.ship import BilgeKeel, RollDampingSpecification
 
 NU_FORTRAN = 1.14e-6  # kinematic viscosity of Kawahara's Fortran and of the regression suite
 
@@ -136,10 +135,11 @@ def test_og_sign_convention_of_the_simplified_method_is_positive_downwards():
     print(f"OG/d = -0.2 positive down: {down.total:.6f}; the same G read positive up: {up.total:.6f}")
     assert down.total == pytest.approx(0.010156, abs=5e-7)
     assert abs(up.total - 0.010156) > 100 * 5e-7
-    lo, hi = KAWAHARA_RANGES["OG/d"]
-    kg_over_d = 1.3  # a typical loaded cargo ship, G above the waterline
-    assert lo <= (1.0 - kg_over_d) <= hi  # OG/d = (d − KG)/d = −0.3: inside, as it must be
-    assert (1.0 - lo) > 2.0  # the range reaches up to KG = 2.5 d: ships with high G, not G below the keel
+    # A typical loaded cargo ship, KG = 1.3 d: G 0.3 d above the waterline, OG/d = (d − KG)/d = −0.3 positive
+    # downwards, and a high G, KG = 2.5 d (OG/d = −1.5): the method accepts both, as the published range must.
+    for kg_over_d in (1.3, 2.5):
+        cargo = _regression_case(1.0 - kg_over_d)
+        assert cargo.out_of_range == () and cargo.total > 0.0
 
 
 def test_simplified_method_raises_outside_its_range_and_names_the_parameter(roro):
@@ -689,11 +689,12 @@ def test_roll_damping_force_modes_reproduce_the_ikeda_decay(roro):
     quadratic = RollDampingForce.quadratic_fit(ikeda, omega0, amplitude_range=fit_range)
     given = RollDampingForce.from_coefficients(quadratic.b1, quadratic.b2)
     assert equivalent.name == quadratic.name == given.name == "roll_damping"
-    configured = RollDampingForce.from_config({"mode": "ikeda_quadratic", "omega_rad_s": omega0,
-                                               "amplitude_range_deg": [4.0, 16.0]}, roro)
+    configured = roll_damping_from_specification(
+        RollDampingSpecification("ikeda_quadratic", amplitude_range=(math.radians(4.0), math.radians(16.0))), roro,
+        speed=0.0, roll_inertia=inertia, roll_frequency=lambda: omega0)
     assert (configured.b1, configured.b2) == pytest.approx((quadratic.b1, quadratic.b2), rel=1e-12)
-    with pytest.raises(ValueError, match="omega_rad_s"):
-        RollDampingForce.from_config({"mode": "ikeda_equivalent"}, roro)
+    with pytest.raises(ValueError, match="mode"):
+        RollDampingSpecification("ikeda")
     sample = np.zeros(12)
     sample[3], sample[9] = 0.1, 0.05
     load = quadratic.force(sample, 0.0)
@@ -722,7 +723,7 @@ def test_roll_damping_force_modes_reproduce_the_ikeda_decay(roro):
         assert phis[peaks[-1]] < 0.5 * phi0
 
 
-def test_amplitude_tracking_has_bounded_memory_and_follows_a_harmonic_roll():
+def test_amplitude_tracking_has_bounded_memory_and_follows_a_harmonic_roll(roro):
     """The tracked amplitude of φ = φ_a sin ωt is φ_a (harmonic envelope), whatever the phase; it forgets a
     larger roll after the window (a quarter period, π/2ω = 3.1 s here); the history is bounded; a restart (time
     going back) clears it."""
@@ -741,5 +742,6 @@ def test_amplitude_tracking_has_bounded_memory_and_follows_a_harmonic_roll():
     assert len(force._history) == 1
     with pytest.raises(ValueError, match="mode"):
         RollDampingForce("cubic")
-    config = RollDampingForce.from_config({"mode": "coefficients", "b1_Nms_per_rad": 2.0, "b2_Nms2_per_rad2": 3.0})
+    config = roll_damping_from_specification(RollDampingSpecification("coefficients", b1=2.0, b2=3.0), roro,
+                                             speed=0.0, roll_inertia=1.0, roll_frequency=lambda: 1.0)
     assert (config.b1, config.b2) == (2.0, 3.0)

@@ -1,6 +1,6 @@
 """Parametric roll: the damped Mathieu equation φ'' + 2ζω0 φ' + ω0²[1 + h cos(ωe t)]φ = 0.
 
-Reference facts (shared/notes/references.md, "Parametric roll (Mathieu)"): at ωe = 2ω0 the motion is unstable
+Reference facts (docs/references.md, "Parametric roll (Mathieu)"): at ωe = 2ω0 the motion is unstable
 when h > 4ζ, and the first instability tongue is |ωe/ω0 − 2| < sqrt(h²/4 − 4ζ²). Both come from first-order
 averaging: the parametric growth rate hω0/4 against the decay rate ζω0.
 """

@@ -1,6 +1,6 @@
 """Lewis forms: coefficients, validity range and its fallback, degenerate sections, closed-form limits.
 
-Reference values: shared/notes/references.md, "Lewis sections" (von Kerczek & Tuck; SEAWAY theory manual,
+Reference values: docs/references.md, "Lewis sections" (von Kerczek & Tuck; SEAWAY theory manual,
 Journée & Adegeest 2003, TU Delft report 1370).
 """
 

@@ -3,7 +3,7 @@
 Independent checks: closed-form limits (ω → ∞ double body, ω → 0 rigid lid, Ursell's low-frequency heave
 damping ρωB²), the energy balance between the pressure integral and the radiated waves, convergence in the
 number of multipoles, and Vugts' (1968) measurements as published in SEAWAY validation report 1213 (values in
-shared/notes/references.md).
+docs/references.md).
 """
 
 import math

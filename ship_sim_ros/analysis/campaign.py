@@ -51,6 +51,8 @@ from typing import Any
 
 from tqdm import tqdm
 
+from ..io.cache import default_cache_directory
+
 __all__ = ["CampaignError", "CampaignResults", "CampaignStats", "JobFailure", "add_campaign_arguments",
            "cache_key", "campaign_options", "default_cache_dir", "file_digest", "run_campaign"]
 
@@ -167,11 +169,23 @@ def cache_key(task: Callable[..., Any], job: Mapping, cache_salt: str = "") -> s
     return hashlib.sha256(_canonical_json(payload).encode("utf-8")).hexdigest()
 
 
+_RUNTIME_CACHE_DIRS = frozenset({"__pycache__"})
+"""Folders that Python and numba write while running, left out of a directory's :func:`file_digest`."""
+_RUNTIME_CACHE_SUFFIXES = frozenset({".pyc", ".pyo", ".nbi", ".nbc"})
+"""Byte-code and numba cache files (index, compiled code), left out of a directory's :func:`file_digest`."""
+
+
+def _is_runtime_cache(relative: Path) -> bool:
+    return relative.suffix in _RUNTIME_CACHE_SUFFIXES or any(part in _RUNTIME_CACHE_DIRS for part in relative.parts)
+
+
 def file_digest(*paths: str | os.PathLike[str]) -> str:
     """SHA-256 (hex) of the contents of files, in the order given, for a job's ``cache_salt``.
 
-    A directory counts as all the files below it, sorted by relative path (which is hashed too). File names of
-    the arguments themselves are not hashed: moving a file does not invalidate the cache, editing it does.
+    A directory counts as its source and data files below it, sorted by relative path (which is hashed too): the
+    files that Python and numba write there while running (``__pycache__`` folders, ``*.pyc``, ``*.nbi``,
+    ``*.nbc``) are left out, so that running the code does not change the digest of its folder. File names of the
+    arguments themselves are not hashed: moving a file does not invalidate the cache, editing it does.
 
     Raises:
         FileNotFoundError: a path does not exist.
@@ -179,7 +193,7 @@ def file_digest(*paths: str | os.PathLike[str]) -> str:
     digest = hashlib.sha256()
     for path in map(Path, paths):
         if path.is_dir():
-            files = sorted(p for p in path.rglob("*") if p.is_file())
+            files = sorted(p for p in path.rglob("*") if p.is_file() and not _is_runtime_cache(p.relative_to(path)))
             digest.update(f"dir:{len(files)}\0".encode())
             for file in files:
                 digest.update(f"{file.relative_to(path).as_posix()}\0".encode())
@@ -200,8 +214,7 @@ def _update_with_file(digest: Any, path: Path) -> None:
 
 def default_cache_dir() -> Path:
     """``$SHIP_SIM_CACHE/campaigns``, else ``~/.cache/ship_sim_ros/campaigns`` (beside the section tables)."""
-    root = os.environ.get("SHIP_SIM_CACHE")
-    return (Path(root) if root else Path.home() / ".cache" / "ship_sim_ros") / "campaigns"
+    return default_cache_directory() / "campaigns"
 
 
 def _cache_path(cache_dir: Path, key: str) -> Path:

@@ -22,6 +22,8 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from ..io.cache import default_cache_directory
+from ..physics.common.kinematics import initial_state
 from ..physics.dynamics.assembly import ModelOptions, build_wave_induced_model
 from ..physics.dynamics.rigid_body import Gravity, Simulation, dof_indices
 from ..physics.hydrodynamics.froude_krylov import FroudeKrylovRestoring
@@ -62,13 +64,11 @@ def simulate_decay(ship: Ship, dof: str, initial: float, speed: float, duration:
         raise ValueError(f"dof must be one of {', '.join(DECAY_DOFS)}, found '{dof}'")
     blocked = ["surge", "sway", "yaw"] + ([d for d in DECAY_DOFS if d != dof] if single_dof else [])
     model = build_wave_induced_model(ship, WaveField.calm(), speed, dt, dof_indices(blocked),
-                                     model_options or ModelOptions())
+                                     model_options or ModelOptions(), cache_dir=default_cache_directory())
     eq = model.equilibrium
-    state = np.zeros(12)
-    state[2], state[3], state[4], state[6] = eq.z, eq.roll, eq.pitch, speed
     index = DECAY_DOFS[dof]
-    reference = state[index]
-    state[index] += initial
+    reference = {"heave": eq.z, "roll": eq.roll, "pitch": eq.pitch}[dof]
+    state = initial_state(eq, speed=speed, **{dof: initial})
     result = Simulation(model.dynamics, state, dt=dt).run(duration)
     stiffness = hydrostatic_stiffness(ship, eq)[index, index]
     return result.times, result.states[:, index] - reference, float(stiffness)
@@ -98,9 +98,7 @@ def single_dof_restoring_energy(ship: Ship, dof: str, max_value: float, n: int =
     values = np.linspace(0.0, max_value, n)
     force = np.empty(n)
     for i, value in enumerate(values):
-        state = np.zeros(12)
-        state[2], state[3], state[4] = eq.z, eq.roll, eq.pitch
-        state[index] += value
+        state = initial_state(eq, **{dof: value})
         force[i] = sum(model.force(state, 0.0) for model in models)[index]
     energy = np.concatenate([[0.0], np.cumsum(-0.5 * (force[1:] + force[:-1]) * np.diff(values))])
     return lambda x: np.interp(np.abs(x), values, energy)

@@ -22,12 +22,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..physics.common.kinematics import rotation_matrix
+from ..io.cache import default_cache_directory
+from ..physics.common.kinematics import initial_state, rotation_matrix
 from ..physics.dynamics.rigid_body import Gravity
 from ..physics.hydrodynamics.diffraction import diffraction_transfer
 from ..physics.hydrodynamics.froude_krylov import FroudeKrylovRestoring
 from ..physics.hydrodynamics.strip_theory import StripTheory
-from ..physics.sea.waves import WaveField, wavenumber
+from ..physics.sea.waves import WaveField, encounter_frequency, wavenumber
 from ..physics.vessel.hydrostatics import Equilibrium, HydrostaticModel
 from ..physics.vessel.ship import Ship
 
@@ -55,8 +56,7 @@ def hydrostatic_stiffness(ship: Ship, equilibrium: Equilibrium, step: float = 1e
     """6×6 restoring matrix ``C = −∂F/∂x`` of pressure plus gravity at equilibrium (heave, roll, pitch)."""
     models = [FroudeKrylovRestoring(ship.body_mesh(), WaveField.calm(), ship.rho), Gravity(ship.mass.mass,
                                                                                         ship.gravity)]
-    state = np.zeros(12)
-    state[2], state[3], state[4] = equilibrium.z, equilibrium.roll, equilibrium.pitch
+    state = initial_state(equilibrium)
     stiffness = np.zeros((6, 6))
     for dof, index in ((2, 2), (3, 3), (4, 4)):
         h = step * (ship.draught if dof == 2 else 1.0)
@@ -98,9 +98,9 @@ def linear_response(ship: Ship, omega: np.ndarray, relative_heading: float, spee
         raise ValueError(f"model must be one of {', '.join(MODEL_DOFS)}, found '{model}'")
     omega = np.atleast_1d(np.asarray(omega, float))
     eq = equilibrium or HydrostaticModel(ship).equilibrium()
-    strip = strip or StripTheory(ship, equilibrium=eq)
+    strip = strip or StripTheory(ship, equilibrium=eq, cache_dir=default_cache_directory())
     k = wavenumber(omega, math.inf, ship.gravity)
-    omega_e = omega - k * speed * math.cos(relative_heading)
+    omega_e = encounter_frequency(omega, k, speed, relative_heading)
     w_e = np.abs(omega_e)
     if np.any(w_e < strip.omega[0]) or np.any(w_e > strip.omega[-1]):
         raise ValueError(f"encounter frequencies {w_e.min():.3g} to {w_e.max():.3g} rad/s fall outside the strip-"

@@ -45,32 +45,41 @@ which was about half the cost of the loop. Numba's on-disk cache does not notice
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 import numba
 import numpy as np
 
-from ..physics.dynamics.assembly import ModelOptions, build_model
-from ..physics.dynamics.assembly import self_propulsion_revolutions as physics_self_propulsion_revolutions
-from ..physics.dynamics.rigid_body import Simulation, SimulationResult
+from ..io.cache import default_cache_directory
+from ..physics.common.kinematics import initial_state
+from ..physics.control.schedules import (
+    CONSTANT_SCHEDULE,
+    ZIGZAG_SCHEDULE,
+    ConstantRudder,
+    RudderSchedule,
+    RudderScheduleController,
+    ZigzagSchedule,
+    constant_rudder,
+    schedule_command,
+)
+from ..physics.dynamics.assembly import ModelOptions, build_model, self_propulsion_revolutions
+from ..physics.dynamics.rigid_body import Simulation, SimulationResult, rk4_combine
 from ..physics.hydrodynamics.strip_theory import default_frequency_grid
 from ..physics.manoeuvring.hull_forces import (
     KINEMATICS_MIN_SPEED,
     HullManoeuvringForce,
-    MMGHullCoefficients,
     hull_load_kernel,
     mmg_kinematics_kernel,
 )
-from ..physics.manoeuvring.propeller import PropellerForce, PropellerParameters, propeller_load_kernel, propeller_wake
+from ..physics.manoeuvring.propeller import PropellerForce, propeller_load_kernel, propeller_wake
 from ..physics.manoeuvring.rudder import (
     RudderActuator,
     RudderForce,
-    RudderParameters,
     rudder_load_kernel,
     steering_gear_step,
 )
 from ..physics.sea.waves import WaveField
+from ..physics.vessel.manoeuvring_data import MMGHullCoefficients, PropellerParameters, RudderParameters
 from ..physics.vessel.ship import Ship
 
 __all__ = [
@@ -80,22 +89,12 @@ __all__ = [
     "zigzag_measures",
     "MMGManoeuvringModel",
     "Manoeuvre3DofResult",
-    "RudderSchedule",
-    "ConstantRudder",
-    "constant_rudder",
-    "ZigzagSchedule",
     "simulate_mmg_3dof",
     "surge_force",
-    "self_propulsion_revolutions",
-    "RudderScheduleController",
     "ManoeuvreRun",
     "simulate_manoeuvre",
     "manoeuvre_time_step",
 ]
-
-RudderSchedule = Callable[[float, np.ndarray], float]
-"""A rudder command [rad] from the time and the 3-DOF state ``[x, y, ψ, u, v, r]``."""
-
 
 def _crossing(times: np.ndarray, values: np.ndarray, level: float, start: int = 0) -> tuple[float, int] | None:
     """First time at or after index ``start`` where ``values`` reaches ``level`` from below, linearly interpolated."""
@@ -321,8 +320,19 @@ class MMGManoeuvringModel:
                     rudder_max_angle=mmg.max_rudder_angle, rudder_max_rate=mmg.max_rudder_rate,
                     propeller_offsets=tuple(p.y - ship.mass.tcg for p in ship.propellers))
         if mmg.revolutions is None:
-            model = replace(model, propeller_revolutions=self_propulsion_revolutions(model))
+            model = replace(model, propeller_revolutions=model.self_propulsion_revolutions())
         return model
+
+    def self_propulsion_revolutions(self, speed: float | None = None,
+                                    bracket: tuple[float, float] = (1e-3, 1e3)) -> float:
+        """Propeller revolutions [1/s] for which the ship is in surge equilibrium at ``speed`` (default: approach).
+
+        This model's force models handed to :func:`ship_sim_ros.physics.dynamics.assembly.self_propulsion_revolutions`,
+        which solves ``X_H(U) + (1 − t_P) ρ n² D⁴ K_T(J) + X_R(δ = 0) = 0`` for n.
+        """
+        u = self.approach_speed if speed is None else float(speed)
+        hull, propeller, rudder = self.force_models(RudderActuator(self.rudder_max_angle, None))
+        return self_propulsion_revolutions(hull, propeller, rudder, u, bracket)
 
     def force_models(self, actuator: RudderActuator) -> tuple[HullManoeuvringForce, PropellerForce, RudderForce]:
         """The three force models of this ship (body frame about G), the rudder reading ``actuator``."""
@@ -366,82 +376,6 @@ class Manoeuvre3DofResult:
         return self.x + x_body * np.cos(self.heading), self.y + x_body * np.sin(self.heading)
 
 
-class ConstantRudder:
-    """Command 0 before ``t_execute`` and ``angle`` after (a turning test; positive = starboard).
-
-    A plain class (rather than a closure) so that :func:`simulate_mmg_3dof` can read ``angle`` and ``t_execute``
-    and run the schedule inside its compiled loop.
-    """
-
-    def __init__(self, angle: float, t_execute: float = 0.0) -> None:
-        self.angle = angle
-        self.t_execute = t_execute
-
-    def __call__(self, t: float, state: np.ndarray) -> float:
-        return _schedule_command(_CONSTANT, self._parameters(), 0.0, float(t), 0.0)[0]
-
-    def _parameters(self) -> tuple[float, float, float, float]:
-        return float(self.angle), float(self.t_execute), 0.0, 0.0
-
-
-def constant_rudder(angle: float, t_execute: float = 0.0) -> RudderSchedule:
-    """Command 0 before ``t_execute`` and ``angle`` after (a turning test; positive = starboard)."""
-    return ConstantRudder(angle, t_execute)
-
-
-class ZigzagSchedule:
-    """Zig-zag rudder commands: ±``rudder_angle`` switched when the heading change reaches ∓``heading_deviation``.
-
-    Positive rudder turns to starboard, which under REP 103 decreases the heading; the command flips to port when
-    ψ − ψ0 ≤ −heading_deviation and back to starboard when ψ − ψ0 ≥ +heading_deviation. The schedule keeps the
-    current side (``side``, ±1) between calls; :func:`simulate_mmg_3dof` runs the same logic compiled
-    (:func:`_schedule_command`) and leaves ``side`` where the Python calls would have left it.
-
-    Args:
-        rudder_angle: |δ| [rad].
-        heading_deviation: switching heading change [rad].
-        initial_heading: ψ0 [rad].
-        starboard_first: first rudder to starboard (else to port).
-        t_execute: first execute [s].
-    """
-
-    def __init__(self, rudder_angle: float, heading_deviation: float, initial_heading: float = 0.0,
-                 starboard_first: bool = True, t_execute: float = 0.0) -> None:
-        self.rudder_angle = abs(float(rudder_angle))
-        self.heading_deviation = abs(float(heading_deviation))
-        self.initial_heading = float(initial_heading)
-        self.t_execute = float(t_execute)
-        self.side = 1.0 if starboard_first else -1.0
-
-    def __call__(self, t: float, state: np.ndarray) -> float:
-        command, self.side = _schedule_command(_ZIGZAG, self._parameters(), self.side, float(t), float(state[2]))
-        return command
-
-    def _parameters(self) -> tuple[float, float, float, float]:
-        return float(self.rudder_angle), float(self.heading_deviation), float(self.initial_heading), float(
-            self.t_execute)
-
-
-_CONSTANT, _ZIGZAG = 0, 1
-
-
-@numba.njit(cache=True)
-def _schedule_command(kind: int, parameters: tuple, side: float, t: float, heading: float) -> tuple[float, float]:
-    """``(command, side)`` of a standard schedule at time t and heading ψ: ``kind`` :data:`_CONSTANT` with
-    ``parameters = (angle, t_execute, 0, 0)``, or :data:`_ZIGZAG` with ``(rudder_angle, heading_deviation,
-    initial_heading, t_execute)`` and the current side ±1."""
-    if kind == _CONSTANT:
-        return (parameters[0] if t >= parameters[1] else 0.0), side
-    if t < parameters[3]:
-        return 0.0, side
-    change = heading - parameters[2]
-    if side > 0 and change <= -parameters[1]:
-        side = -1.0
-    elif side < 0 and change >= parameters[1]:
-        side = 1.0
-    return side * parameters[0], side
-
-
 @numba.njit(cache=True)
 def _planar_derivative(psi: float, u: float, v: float, r: float, angle: float, x_g: float, length: float,
                        mass: float, inverse: tuple, hull: tuple, propeller: tuple,
@@ -481,13 +415,9 @@ def _rk4_step(state: tuple, angle: float, dt: float, x_g: float, length: float, 
                             inverse, hull, propeller, rudder)
     k4 = _planar_derivative(psi + dt * k3[2], u + dt * k3[3], v + dt * k3[4], r + dt * k3[5], angle, x_g, length,
                             mass, inverse, hull, propeller, rudder)
-    sixth = dt / 6.0
-    new = (state[0] + sixth * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]),
-           state[1] + sixth * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]),
-           state[2] + sixth * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2]),
-           state[3] + sixth * (k1[3] + 2.0 * k2[3] + 2.0 * k3[3] + k4[3]),
-           state[4] + sixth * (k1[4] + 2.0 * k2[4] + 2.0 * k3[4] + k4[4]),
-           state[5] + sixth * (k1[5] + 2.0 * k2[5] + 2.0 * k3[5] + k4[5]))
+    new = (rk4_combine(state[0], dt, k1[0], k2[0], k3[0], k4[0]), rk4_combine(state[1], dt, k1[1], k2[1], k3[1], k4[1]),
+           rk4_combine(state[2], dt, k1[2], k2[2], k3[2], k4[2]), rk4_combine(state[3], dt, k1[3], k2[3], k3[3], k4[3]),
+           rk4_combine(state[4], dt, k1[4], k2[4], k3[4], k4[4]), rk4_combine(state[5], dt, k1[5], k2[5], k3[5], k4[5]))
     finite = True
     for value in new:
         finite = finite and math.isfinite(value)
@@ -505,7 +435,7 @@ def _run_compiled(states: np.ndarray, rudder_angles: np.ndarray, commands: np.nd
     state = (states[0, 0], states[0, 1], states[0, 2], states[0, 3], states[0, 4], states[0, 5])
     t = 0.0
     for i in range(n_steps):
-        command, side = _schedule_command(kind, schedule, side, t, state[2])
+        command, side = schedule_command(kind, schedule, side, t, state[2])
         commands[i] = command
         angle = steering_gear_step(angle, command, dt, max_angle, max_rate, rate_limited)
         rudder_angles[i] = angle
@@ -515,7 +445,7 @@ def _run_compiled(states: np.ndarray, rudder_angles: np.ndarray, commands: np.nd
         for j in range(6):
             states[i + 1, j] = state[j]
         t = (i + 1) * dt
-    commands[n_steps], side = _schedule_command(kind, schedule, side, t, state[2])
+    commands[n_steps], side = schedule_command(kind, schedule, side, t, state[2])
     rudder_angles[n_steps] = angle
     return angle, side, -1
 
@@ -563,15 +493,15 @@ def simulate_mmg_3dof(coefficients: MMGManoeuvringModel, rudder_schedule: Rudder
     schedule_type = type(rudder_schedule)
     if type(actuator) is RudderActuator and schedule_type in (ConstantRudder, ZigzagSchedule):
         if schedule_type is ConstantRudder:
-            kind, parameters, side = _CONSTANT, rudder_schedule._parameters(), 0.0
+            kind, parameters, side = CONSTANT_SCHEDULE, rudder_schedule.kernel_parameters(), 0.0
         else:
-            kind, parameters, side = _ZIGZAG, rudder_schedule._parameters(), rudder_schedule.side
+            kind, parameters, side = ZIGZAG_SCHEDULE, rudder_schedule.kernel_parameters(), rudder_schedule.side
         rate_limited = actuator.max_rate is not None
         angle, side, failed = _run_compiled(states, rudder, command, kind, parameters, float(side), dt,
                                             float(actuator.angle), float(actuator.max_angle),
                                             float(actuator.max_rate) if rate_limited else 0.0, rate_limited, *model)
         actuator.angle = angle
-        if kind == _ZIGZAG:
+        if kind == ZIGZAG_SCHEDULE:
             rudder_schedule.side = side
         if failed >= 0:
             raise _diverged(failed, dt)
@@ -596,36 +526,8 @@ def surge_force(coefficients: MMGManoeuvringModel, speed: float, revolutions: fl
     """Total surge force [N] (hull + propeller + rudder at δ = 0) on a straight course at ``speed``."""
     hull, propeller, rudder = coefficients.force_models(RudderActuator(coefficients.rudder_max_angle, None))
     propeller.revolutions = revolutions
-    state = np.zeros(12)
-    state[6] = speed
+    state = initial_state(speed=speed)
     return float(hull.force(state, 0.0)[0] + propeller.force(state, 0.0)[0] + rudder.force(state, 0.0)[0])
-
-
-def self_propulsion_revolutions(coefficients: MMGManoeuvringModel, speed: float | None = None,
-                                bracket: tuple[float, float] = (1e-3, 1e3)) -> float:
-    """Propeller revolutions [1/s] for which the ship is in surge equilibrium at ``speed`` (default: approach).
-
-    The 3-DOF model's force models handed to :func:`ship_sim_ros.physics.dynamics.assembly.self_propulsion_revolutions`,
-    which solves ``X_H(U) + (1 − t_P) ρ n² D⁴ K_T(J) + X_R(δ = 0) = 0`` for n.
-    """
-    u = coefficients.approach_speed if speed is None else float(speed)
-    hull, propeller, rudder = coefficients.force_models(RudderActuator(coefficients.rudder_max_angle, None))
-    return physics_self_propulsion_revolutions(hull, propeller, rudder, u, bracket)
-
-
-class RudderScheduleController:
-    """A ``Simulation`` controller that sets the rudder command from a :data:`RudderSchedule` once per step.
-
-    The schedule sees ``[x, y, ψ, u, v, r]`` taken from the 12-state (REP 103; ψ the ENU yaw).
-    """
-
-    def __init__(self, schedule: RudderSchedule, rudder: RudderForce) -> None:
-        self.schedule = schedule
-        self.rudder = rudder
-
-    def before_step(self, state: np.ndarray, t: float, dt: float) -> None:
-        planar = np.array([state[0], state[1], state[5], state[6], state[7], state[11]])
-        self.rudder.command = self.schedule(t, planar)
 
 
 @dataclass(frozen=True)
@@ -671,10 +573,9 @@ def simulate_manoeuvre(ship: Ship, speed: float, *, turning_circle: float | None
     if not speed > 0:
         raise ValueError(f"approach speed must be positive, found {speed}")
     dt = manoeuvre_time_step(ship) if dt is None else dt
-    built = build_model(ship, WaveField.calm(), speed, dt, model, options)
+    built = build_model(ship, WaveField.calm(), speed, dt, model, options, cache_dir=default_cache_directory())
     eq = built.equilibrium
-    state = np.zeros(12)
-    state[2], state[3], state[4], state[6] = eq.z, eq.roll, eq.pitch, speed
+    state = initial_state(eq, speed=speed)
     if turning_circle is not None:
         schedule: RudderSchedule = constant_rudder(turning_circle, t_execute)
     else:

@@ -14,15 +14,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..io.cache import default_cache_directory
+from ..physics.common.kinematics import initial_state
 from ..physics.control.autopilot import AutopilotController, HeadingAutopilot
 from ..physics.dynamics.assembly import MODELS, ModelOptions, build_wave_induced_model
-from ..physics.dynamics.rigid_body import ForceModel, Simulation
+from ..physics.dynamics.rigid_body import ForceModel, Simulation, SimulationResult
 from ..physics.sea.waves import WaveField, encounter_frequency, wavenumber
 from ..physics.vessel.hydrostatics import Equilibrium
 from ..physics.vessel.ship import Ship
 
 __all__ = ["MotionStatistics", "RegularWaveResponse", "IrregularResponse", "motion_statistics",
-           "regular_wave_response", "irregular_response"]
+           "regular_wave_response", "irregular_response", "response_summary", "irregular_summary"]
 
 MOTIONS = ("heave", "roll", "pitch")
 
@@ -81,10 +83,10 @@ def regular_wave_simulation(ship: Ship, omega: float, relative_heading: float, a
     built = build_wave_induced_model(ship, waves, speed, dt,
                                      definition.blocked_dofs if blocked_dofs is None else blocked_dofs,
                                      options or ModelOptions(), list(extra_models),
-                                     manoeuvring=definition.manoeuvring, free_surge=definition.free_surge)
+                                     manoeuvring=definition.manoeuvring, free_surge=definition.free_surge,
+                                     cache_dir=default_cache_directory())
     eq = built.equilibrium
-    state = np.zeros(12)
-    state[2], state[3], state[4], state[6] = eq.z, eq.roll + initial_roll, eq.pitch, speed
+    state = initial_state(eq, speed=speed, roll=initial_roll)
     controllers = []
     if built.rudder is not None:
         autopilot = HeadingAutopilot(*autopilot_gains, max_rudder=built.rudder.actuator.max_angle)
@@ -175,3 +177,45 @@ def irregular_response(times: np.ndarray, values: np.ndarray, segment_duration: 
     spectrum = s / (2.0 * math.pi)
     return IrregularResponse(2.0 * std, std, float(np.abs(x - mean).max()), mean,
                              float(omega[int(np.argmax(spectrum))]), omega, spectrum)
+
+
+def _motion_series(result: SimulationResult, z_equilibrium: float, start_time: float) -> tuple[np.ndarray, dict]:
+    window = result.times >= start_time
+    return window, {"heave_m": result.states[window, 2] - z_equilibrium,
+                    "roll_deg": np.degrees(result.states[window, 3]),
+                    "pitch_deg": np.degrees(result.states[window, 4])}
+
+
+def response_summary(result: SimulationResult, z_equilibrium: float, start_time: float = 0.0
+                     ) -> dict[str, dict[str, float]]:
+    """Mean, min, max, amplitude ``(max − min)/2`` and RMS about the mean of heave [m from equilibrium], roll and
+    pitch [deg] of a run from ``start_time`` on (``ship-sim run``)."""
+    _, series = _motion_series(result, z_equilibrium, start_time)
+    return {
+        name: {"mean": float(v.mean()), "min": float(v.min()), "max": float(v.max()),
+               "amp": float(0.5 * (v.max() - v.min())), "rms": float(np.sqrt(np.mean((v - v.mean()) ** 2)))}
+        for name, v in series.items()
+    }
+
+
+def irregular_summary(result: SimulationResult, z_equilibrium: float, start_time: float = 0.0
+                      ) -> tuple[dict[str, dict[str, float]], dict[str, np.ndarray]]:
+    """:func:`irregular_response` of heave [m], roll and pitch [deg] of a run from ``start_time`` on.
+
+    Returns the statistics of each motion (significant amplitude, RMS, maximum, mean, spectral peak [rad/s]) and
+    the spectra as columns: ``omega_rad_s`` and ``S_<motion>`` [unit²·s/rad].
+
+    Raises:
+        ValueError: fewer than 32 samples from ``start_time`` on.
+    """
+    window, series = _motion_series(result, z_equilibrium, start_time)
+    if np.count_nonzero(window) < 32:
+        raise ValueError(f"start time {start_time} s: leaves too short a record for irregular-sea statistics")
+    out, spectra = {}, {}
+    for name, values in series.items():
+        stats = irregular_response(result.times[window], values)
+        out[name] = {"significant_amplitude": stats.significant_amplitude, "rms": stats.rms, "max": stats.maximum,
+                     "mean": stats.mean, "spectrum_peak_rad_s": stats.peak_frequency}
+        spectra["omega_rad_s"] = stats.frequencies
+        spectra[f"S_{name}"] = stats.spectrum
+    return out, spectra

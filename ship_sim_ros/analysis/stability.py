@@ -1,6 +1,6 @@
 """Stability of periodic linear roll equations by Floquet theory.
 
-The damped Mathieu equation of parametric roll (e.g. Kerwin 1955; France et al. 2003; references.md,
+The damped Mathieu equation of parametric roll (e.g. Kerwin 1955; France et al. 2003; docs/references.md,
 "Parametric roll"):
 
     φ̈ + 2ζω0 φ̇ + ω0² [1 + h cos(ωe t)] φ = 0.

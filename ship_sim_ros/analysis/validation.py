@@ -284,7 +284,7 @@ def _relative(ours: float, reference: float) -> float:
 
 
 def validation_checks(sspa: list[dict], box: list[dict]) -> list[ValidationCheck]:
-    """The pass/fail statements of issue 7, from the merged campaign rows."""
+    """The pass/fail statements of the validation campaign (module docstring), from the merged campaign rows."""
     checks = []
     for motion in ("heave", "pitch"):
         misses = [(c["test"], _relative(c[f"5dof_{motion}_nondim"], c[f"thesis5dof_{motion}_nondim"]))

@@ -7,6 +7,11 @@ Every error is one line naming the file, the key, what was expected and what was
 
 Units are part of the key names (``_m``, ``_t``, ``_deg``, ``_s``, ``_mps``, ``_kn``), so a value given in
 the wrong unit is an unknown key, reported with the keys that are accepted there.
+
+:class:`ConfigError` is the only exception a malformed file gives: unreadable text, YAML syntax, integers
+too long for Python or for a float (``10**400``), NaN and infinity, wrong types and out-of-range values.
+What was found is shown abbreviated (a 400-digit integer as its first and last digits and its length), so
+the message stays one line.
 """
 
 from __future__ import annotations
@@ -18,7 +23,7 @@ from typing import Any
 
 import yaml
 
-__all__ = ["ConfigError", "ConfigNode", "load_yaml", "package_config_dir", "resolve_config_path"]
+__all__ = ["ConfigError", "ConfigNode", "load_yaml", "package_config_dir", "resolve_config_path", "shown_value"]
 
 _MISSING = object()
 
@@ -28,8 +33,37 @@ class ConfigError(ValueError):
 
     def __init__(self, file: str | Path, key: str, expected: str, found: Any) -> None:
         self.file, self.key, self.expected, self.found = str(file), key, expected, found
-        shown = found if isinstance(found, str) and found.startswith("<") else repr(found)
-        super().__init__(f"{file}: {key or '<top level>'}: expected {expected}, found {shown}")
+        message = f"{file}: {key or '<top level>'}: expected {expected}, found {shown_value(found)}"
+        super().__init__(message.replace("\r", "\\r").replace("\n", "\\n"))
+
+
+SHOWN_CHARACTERS = 80
+"""The longest text of a found value that an error message shows whole."""
+
+
+def shown_value(found: Any) -> str:
+    """``found`` as an error message shows it: ``<...>`` notes as they are, values by ``repr``, abbreviated.
+
+    An integer of more than 20 digits shows its first and last digits and its length; any other text longer
+    than :data:`SHOWN_CHARACTERS` its beginning and its length.
+    """
+    if isinstance(found, str) and found.startswith("<"):
+        return found if len(found) <= 4 * SHOWN_CHARACTERS else f"{found[:4 * SHOWN_CHARACTERS]}...>"
+    if isinstance(found, int) and not isinstance(found, bool) and found.bit_length() > 64:
+        try:
+            digits = str(found)
+        except ValueError:  # more digits than Python converts to text (sys.get_int_max_str_digits)
+            return f"<an integer of about {int(found.bit_length() * math.log10(2)) + 1} digits>"
+        if len(digits.lstrip("-")) > 20:
+            return f"{digits[:8]}...{digits[-4:]} (an integer of {len(digits.lstrip('-'))} digits)"
+        return digits
+    try:
+        text = repr(found)
+    except ValueError:  # a list holding an integer too long to convert
+        return f"<a {type(found).__name__} too large to show>"
+    if len(text) > SHOWN_CHARACTERS:
+        return f"{text[:SHOWN_CHARACTERS - 20]}... ({len(text)} characters)"
+    return text
 
 
 def package_config_dir() -> Path:
@@ -68,11 +102,21 @@ def load_yaml(path: str | Path) -> ConfigNode:
     if not path.is_file():
         raise ConfigError(path, "", "an existing YAML file", "<no such file>")
     try:
-        data = yaml.safe_load(path.read_text())
+        text = path.read_text()
+    except UnicodeDecodeError as exc:
+        raise ConfigError(path, "", "a text file (UTF-8)", f"<undecodable bytes at offset {exc.start}>") from None
+    except OSError as exc:
+        raise ConfigError(path, "", "a readable file", f"<{exc.strerror or exc}>") from None
+    try:
+        data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}" if mark is not None else "the file"
         raise ConfigError(path, "", "valid YAML", f"<a syntax error at {where}>") from None
+    except ValueError:  # PyYAML's int() of an integer longer than Python converts (4300 digits by default)
+        raise ConfigError(path, "", "valid YAML", "<an integer too long to read>") from None
+    except RecursionError:
+        raise ConfigError(path, "", "valid YAML", "<nesting too deep to read>") from None
     if not isinstance(data, dict):
         raise ConfigError(path, "", "a mapping of keys to values", type(data).__name__)
     return ConfigNode(data, path)
@@ -96,6 +140,11 @@ class ConfigNode:
     def has(self, key: str) -> bool:
         return key in self.data
 
+    def check(self, valid: bool, key: str, expected: str, found: Any) -> None:
+        """Raise the error of ``key`` unless ``valid``: a plausibility check across values."""
+        if not valid:
+            raise self.error(key, expected, found)
+
     def _get(self, key: str, default: Any) -> Any:
         self._read.add(key)
         if key in self.data and self.data[key] is not None:
@@ -105,11 +154,20 @@ class ConfigNode:
         return default
 
     def number(self, key: str, default: Any = _MISSING, *, minimum: float | None = None,
-               maximum: float | None = None, positive: bool = False) -> float:
+               maximum: float | None = None, positive: bool = False, infinite: bool = False) -> float:
+        """A number, as a float; ``infinite`` also accepts +inf (``.inf`` in YAML), never NaN.
+
+        ``minimum``, ``maximum`` and ``positive`` bound it; an integer too large for a float is an error too.
+        """
         value = self._get(key, default)
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.error(key, "a finite number", value)
-        value = float(value)
+        try:
+            value = float(value)
+        except OverflowError:  # an int beyond the float range (about 1.8e308)
+            raise self.error(key, "a finite number (|x| < 1.8e308)", value) from None
+        if not (math.isfinite(value) or (infinite and value == math.inf)):
+            raise self.error(key, "a number or .inf" if infinite else "a finite number", value)
         if positive and not value > 0:
             raise self.error(key, "a number > 0", value)
         if minimum is not None and value < minimum:

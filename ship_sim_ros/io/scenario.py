@@ -25,6 +25,54 @@ Layout::
       rudder_deg: 10.0                 # fixed_rudder: positive turns to starboard
     duration_s: 300
     time_step_s: 0.05
+
+Keys and their plausible ranges (a value outside is a :class:`~ship_sim_ros.io.config.ConfigError` naming the
+file and the key). The ranges admit tank models (a 3 m Wigley hull, waves of 0.5 s) and full-scale ships in
+any sea that exists; they reject unit slips and values no test or ship could have:
+
+=============================  ==================================================================================
+key                            range, and why
+=============================  ==================================================================================
+``ship``                       an existing ship file (:mod:`ship_sim_ros.io.ship_file`)
+``model``                      3dof, 5dof or 6dof; 5dof and 6dof need the ship's ``manoeuvring`` block
+``speed.froude``, ``.speed_mps``, ``.speed_kn``
+                               exactly one; 0 <= Fn = U/sqrt(g L) <= 1 (:data:`MAX_FROUDE`): the strip theory and
+                               the MMG model are for displacement speeds; beyond Fn 1 a hull planes
+``heading_deg``                -360..360 (:data:`MAX_ANGLE_DEG`), likewise every other heading and direction
+``water_depth_m``              > the ship's draught (it must float), up to .inf (deep water, the default)
+``sea.type``                   calm, regular or irregular
+``sea.amplitude_m``            >= 0, with a wave height 2A no steeper than Miche's breaking limit
+                               2A/λ <= 0.142 tanh(k h) (Miche 1944; 1/7 in deep water), λ = 2π/k of the
+                               linear dispersion relation at the water depth h
+``sea.frequency_rad_s``        a wave period 2π/ω from 0.25 s (tank waves) to 40 s (the longest ocean swell)
+                               (:data:`WAVE_PERIOD_RANGE_S`)
+``sea.relative_heading_deg``   -360..360; μ of docs/conventions.md
+``sea.spectrum``               jonswap, pierson_moskowitz, bretschneider or ittc
+``sea.significant_height_m``   > 0, with a peak steepness S_p = 2π H_s/(g T_p²) of at most 1/15 for T_p <= 8 s
+                               and 1/25 for T_p >= 15 s, linear in between (DNV-RP-C205, 2010, §3.5.5: the
+                               steepest seas observed)
+``sea.peak_period_s``          0.25..40 s, as the regular wave period
+``sea.gamma``                  1..10 (JONSWAP peak enhancement; 1 is Pierson-Moskowitz, measured seas 1-7)
+``sea.spreading_s``            0 < s <= 100 (cos-2s spreading; s = 75 is already a narrow swell)
+``sea.components``             1..5000 wave components
+``sea.seed``                   an integer >= 0
+``initial.roll_deg``           -60..60; ``initial.pitch_deg`` -30..30 (a start, not a capsize)
+``initial.heave_m``            within ± the draught: a larger jump lifts the hull out or puts it under
+``forces.*``                   true or false
+``control.mode``               autopilot, fixed_rudder or external
+``control.heading_setpoint_deg``  -360..360
+``control.c1``                 0..10 (:data:`MAX_GAIN`): rudder angle per heading error [rad/rad]; at 10 a
+                               3.5° error already puts a 35° rudder hard over, any more is a bang-bang switch
+``control.c2_s``               0..100 s: the derivative gain is of the order of c1 times the ship's time
+                               constant L/U, 1 s for the thesis's model to about a minute for a slow large ship
+``control.ci_per_s``           0..1 per s: the integral gain corrects a slow bias, over tens of seconds
+``control.rudder_deg``         within ± the ship's ``max_angle_deg`` (±90 without a manoeuvring block): the
+                               steering gear could not hold more
+``duration_s``                 0 < t <= 1e6 s (:data:`MAX_DURATION_S`, 11.6 days of ship time)
+``time_step_s``                1e-4..1 s (:data:`TIME_STEP_RANGE_S`), no longer than ``duration_s``, and at least
+                               :data:`STEPS_PER_WAVE_PERIOD` steps per wave period (the peak period in an
+                               irregular sea): a coarser step aliases the wave excitation
+=============================  ==================================================================================
 """
 
 from __future__ import annotations
@@ -33,15 +81,16 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
-
+from ..physics.common.constants import GRAVITY
+from ..physics.common.kinematics import initial_state
 from ..physics.control.autopilot import AutopilotController, HeadingAutopilot
 from ..physics.dynamics.assembly import MODELS, ModelOptions, WaveInducedModel, build_model
 from ..physics.dynamics.rigid_body import Simulation
 from ..physics.sea.spectra import SPECTRA, irregular_sea
-from ..physics.sea.waves import WaveField
+from ..physics.sea.waves import WaveField, wavenumber
 from ..physics.vessel.hydrostatics import Equilibrium
 from ..physics.vessel.ship import Ship
+from .cache import default_cache_directory
 from .config import ConfigError, ConfigNode, load_yaml, resolve_config_path
 from .ship_file import load_ship
 
@@ -50,6 +99,27 @@ __all__ = ["SeaSpec", "ControlSpec", "Scenario", "ScenarioSimulation", "CONTROL_
 
 KNOT = 1852.0 / 3600.0
 CONTROL_MODES = ("autopilot", "fixed_rudder", "external")
+
+MAX_FROUDE = 1.0
+"""The highest Froude number U/sqrt(g L) a scenario may ask for: displacement speeds only."""
+MAX_ANGLE_DEG = 360.0
+"""Headings and directions lie within ±360°; more is a typo or a unit slip (such as arc minutes)."""
+WAVE_PERIOD_RANGE_S = (0.25, 40.0)
+"""Wave periods from tank waves (a quarter second) to the longest ocean swell (40 s)."""
+MICHE_STEEPNESS = 0.142
+"""Miche's (1944) limiting steepness H/λ of a deep-water wave (the 1/7 of Stokes); times tanh(k h) at depth h."""
+MAX_GAIN = 10.0
+"""The largest autopilot proportional gain c1 [rad/rad]."""
+MAX_DERIVATIVE_GAIN_S = 100.0
+"""The largest autopilot derivative gain c2 [s]."""
+MAX_INTEGRAL_GAIN_PER_S = 1.0
+"""The largest autopilot integral gain ci [1/s]."""
+MAX_DURATION_S = 1.0e6
+"""The longest run [s], 11.6 days of ship time."""
+TIME_STEP_RANGE_S = (1.0e-4, 1.0)
+"""The shortest and the longest time step [s]."""
+STEPS_PER_WAVE_PERIOD = 20
+"""The fewest time steps per wave period (regular) or peak period (irregular)."""
 
 
 @dataclass(frozen=True)
@@ -67,6 +137,13 @@ class SeaSpec:
     spreading_s: float | None = None
     components: int = 100
     seed: int = 0
+
+    @property
+    def period(self) -> float | None:
+        """The wave period 2π/ω (regular) or the peak period (irregular) [s]; None in calm water."""
+        if self.kind == "regular":
+            return 2.0 * math.pi / self.frequency
+        return self.peak_period if self.kind == "irregular" else None
 
 
 @dataclass(frozen=True)
@@ -100,25 +177,58 @@ class Scenario:
     control: ControlSpec = field(default_factory=ControlSpec)
 
 
-def _read_sea(node: ConfigNode) -> SeaSpec:
+def _angle(node: ConfigNode, key: str, default: float | None = None) -> float:
+    """An angle in degrees within ±:data:`MAX_ANGLE_DEG`, in radians."""
+    degrees = node.number(key, minimum=-MAX_ANGLE_DEG, maximum=MAX_ANGLE_DEG) if default is None else \
+        node.number(key, default, minimum=-MAX_ANGLE_DEG, maximum=MAX_ANGLE_DEG)
+    return math.radians(degrees)
+
+
+def _period(node: ConfigNode, key: str, period: float, value: float) -> None:
+    low, high = WAVE_PERIOD_RANGE_S
+    node.check(low <= period <= high, key, f"a wave period from {low:g} to {high:g} s (found {period:.4g} s)", value)
+
+
+def _steepest_significant_height(peak_period: float) -> float:
+    """The largest H_s of a sea of peak period T_p: S_p = 2π H_s/(g T_p²) <= 1/15 .. 1/25 (DNV-RP-C205 §3.5.5)."""
+    limit = 1.0 / 15.0 + (1.0 / 25.0 - 1.0 / 15.0) * min(max((peak_period - 8.0) / 7.0, 0.0), 1.0)
+    return limit * GRAVITY * peak_period**2 / (2.0 * math.pi)
+
+
+def _read_sea(node: ConfigNode, depth: float) -> SeaSpec:
+    """The ``sea`` block; wave steepness is checked against the breaking limits at water depth ``depth``."""
     kind = node.string("type", choices=("calm", "regular", "irregular"))
     if kind == "calm":
         spec = SeaSpec("calm")
     elif kind == "regular":
-        spec = SeaSpec(
-            "regular",
-            amplitude=node.number("amplitude_m", minimum=0.0),
-            frequency=node.number("frequency_rad_s", positive=True),
-            relative_heading=math.radians(node.number("relative_heading_deg")),
-        )
+        amplitude = node.number("amplitude_m", minimum=0.0)
+        frequency = node.number("frequency_rad_s", positive=True)
+        _period(node, "frequency_rad_s", 2.0 * math.pi / frequency, frequency)
+        k = float(wavenumber(frequency, depth))
+        steepest = MICHE_STEEPNESS * math.tanh(k * depth) * 2.0 * math.pi / k
+        node.check(2.0 * amplitude <= steepest, "amplitude_m",
+                   f"a wave height 2A below Miche's breaking limit, A <= {0.5 * steepest:.4g} m at "
+                   f"{frequency:g} rad/s", amplitude)
+        spec = SeaSpec("regular", amplitude=amplitude, frequency=frequency,
+                       relative_heading=_angle(node, "relative_heading_deg"))
     else:
-        spreading = node.number("spreading_s", None, positive=True) if node.has("spreading_s") else None
+        spreading = node.number("spreading_s", None, positive=True, maximum=100.0) if node.has("spreading_s") \
+            else None
+        relative_heading = _angle(node, "relative_heading_deg")
+        spectrum = node.string("spectrum", choices=sorted(SPECTRA))
+        significant_height = node.number("significant_height_m", positive=True)
+        peak_period = node.number("peak_period_s", positive=True)
+        _period(node, "peak_period_s", peak_period, peak_period)
+        steepest = _steepest_significant_height(peak_period)
+        node.check(significant_height <= steepest, "significant_height_m",
+                   f"a sea no steeper than DNV-RP-C205's limit, H_s <= {steepest:.4g} m at T_p {peak_period:g} s",
+                   significant_height)
         spec = SeaSpec(
             "irregular",
-            relative_heading=math.radians(node.number("relative_heading_deg")),
-            spectrum=node.string("spectrum", choices=sorted(SPECTRA)),
-            significant_height=node.number("significant_height_m", positive=True),
-            peak_period=node.number("peak_period_s", positive=True),
+            relative_heading=relative_heading,
+            spectrum=spectrum,
+            significant_height=significant_height,
+            peak_period=peak_period,
             gamma=node.number("gamma", 3.3, minimum=1.0, maximum=10.0),
             spreading_s=spreading,
             components=node.integer("components", 100, minimum=1, maximum=5000),
@@ -129,7 +239,7 @@ def _read_sea(node: ConfigNode) -> SeaSpec:
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    """Load and validate a scenario file (errors name the file and the key)."""
+    """Load and validate a scenario file (errors name the file and the key; ranges in the module docstring)."""
     path = resolve_config_path(str(path))
     root = load_yaml(path)
     ship_value = root.string("ship")
@@ -141,42 +251,58 @@ def load_scenario(path: str | Path) -> Scenario:
     speed_node = root.mapping("speed")
     speed_key = speed_node.exactly_one("froude", "speed_mps", "speed_kn")
     value = speed_node.number(speed_key, minimum=0.0)
-    speed_node.finish()
     speed = {"froude": ship.speed_from_froude(value), "speed_mps": value, "speed_kn": value * KNOT}[speed_key]
-    heading = math.radians(root.number("heading_deg", 0.0))
-    depth = root.number("water_depth_m", math.inf, positive=True) if root.has("water_depth_m") else math.inf
-    sea = _read_sea(root.mapping("sea"))
+    froude = speed / math.sqrt(GRAVITY * ship.length)
+    speed_node.check(froude <= MAX_FROUDE, speed_key, f"a displacement speed, Froude number <= {MAX_FROUDE:g} "
+                     f"(found Fn {froude:.3g} for L = {ship.length:g} m)", value)
+    speed_node.finish()
+    heading = _angle(root, "heading_deg", 0.0)
+    if root.has("water_depth_m"):
+        depth = root.number("water_depth_m", None, positive=True, infinite=True)
+        root.check(depth > ship.draught, "water_depth_m", f"a depth greater than the draught ({ship.draught:g} m)",
+                   depth)
+    else:
+        depth = math.inf
+    sea = _read_sea(root.mapping("sea"), depth)
     initial_node = root.mapping("initial", {})
     initial = {
         "roll": math.radians(initial_node.number("roll_deg", 0.0, minimum=-60.0, maximum=60.0)),
         "pitch": math.radians(initial_node.number("pitch_deg", 0.0, minimum=-30.0, maximum=30.0)),
-        "heave": initial_node.number("heave_m", 0.0),
+        "heave": initial_node.number("heave_m", 0.0, minimum=-ship.draught, maximum=ship.draught),
     }
     initial_node.finish()
     forces = root.mapping("forces", {})
     options = ModelOptions(radiation=forces.boolean("radiation", True), diffraction=forces.boolean("diffraction", True),
                            roll_damping=forces.boolean("roll_damping", True))
     forces.finish()
-    control = _read_control(root.mapping("control", {}))
+    max_rudder = math.degrees(ship.manoeuvring.max_rudder_angle) if ship.manoeuvring is not None else 90.0
+    control = _read_control(root.mapping("control", {}), max_rudder)
     if root.has("control") and not MODELS[model].manoeuvring:
         raise root.error("control", f"no control block: the {model} model has no rudder (use 5dof or 6dof)",
                          "a control block")
     if MODELS[model].manoeuvring and ship.manoeuvring is None:
         raise root.error("model", f"3dof, since ship '{ship.name}' has no manoeuvring block", model)
-    duration = root.number("duration_s", positive=True)
-    time_step = root.number("time_step_s", 0.05, positive=True, maximum=1.0)
+    duration = root.number("duration_s", positive=True, maximum=MAX_DURATION_S)
+    time_step = root.number("time_step_s", 0.05, minimum=TIME_STEP_RANGE_S[0], maximum=TIME_STEP_RANGE_S[1])
     root.finish()
     if time_step > duration:
         raise ConfigError(path, "time_step_s", f"a step no longer than duration_s ({duration})", time_step)
+    if sea.period is not None:
+        root.check(time_step <= sea.period / STEPS_PER_WAVE_PERIOD, "time_step_s",
+                   f"at least {STEPS_PER_WAVE_PERIOD} steps per wave period ({sea.period:.4g} s), a step <= "
+                   f"{sea.period / STEPS_PER_WAVE_PERIOD:.4g} s", time_step)
     return Scenario(path, ship, model, speed, heading, sea, duration, time_step, depth, initial, options, control)
 
 
-def _read_control(node: ConfigNode) -> ControlSpec:
+def _read_control(node: ConfigNode, max_rudder_deg: float) -> ControlSpec:
+    """The ``control`` block; a fixed rudder within ±``max_rudder_deg`` (the ship's steering-gear limit)."""
     mode = node.string("mode", "autopilot", choices=CONTROL_MODES)
-    setpoint = math.radians(node.number("heading_setpoint_deg")) if node.has("heading_setpoint_deg") else None
-    spec = ControlSpec(mode=mode, heading_setpoint=setpoint, c1=node.number("c1", 0.88, minimum=0.0),
-                       c2=node.number("c2_s", 0.85, minimum=0.0), ci=node.number("ci_per_s", 0.0, minimum=0.0),
-                       rudder=math.radians(node.number("rudder_deg", 0.0, minimum=-90.0, maximum=90.0)))
+    setpoint = _angle(node, "heading_setpoint_deg") if node.has("heading_setpoint_deg") else None
+    spec = ControlSpec(mode=mode, heading_setpoint=setpoint, c1=node.number("c1", 0.88, minimum=0.0, maximum=MAX_GAIN),
+                       c2=node.number("c2_s", 0.85, minimum=0.0, maximum=MAX_DERIVATIVE_GAIN_S),
+                       ci=node.number("ci_per_s", 0.0, minimum=0.0, maximum=MAX_INTEGRAL_GAIN_PER_S),
+                       rudder=math.radians(node.number("rudder_deg", 0.0, minimum=-max_rudder_deg,
+                                                       maximum=max_rudder_deg)))
     node.finish()
     return spec
 
@@ -212,14 +338,12 @@ def build_simulation(scenario: Scenario) -> ScenarioSimulation:
     """The simulation of a scenario, started from the calm-water equilibrium plus the initial disturbance."""
     ship = scenario.ship
     waves = wave_field(scenario.sea, scenario.heading, scenario.water_depth)
-    model = build_model(ship, waves, scenario.speed, scenario.time_step, scenario.model, scenario.options)
+    model = build_model(ship, waves, scenario.speed, scenario.time_step, scenario.model, scenario.options,
+                        cache_dir=default_cache_directory())
     eq = model.equilibrium
-    state = np.zeros(12)
-    state[2] = eq.z + scenario.initial.get("heave", 0.0)
-    state[3] = eq.roll + scenario.initial.get("roll", 0.0)
-    state[4] = eq.pitch + scenario.initial.get("pitch", 0.0)
-    state[5] = scenario.heading
-    state[6] = scenario.speed
+    state = initial_state(eq, speed=scenario.speed, heading=scenario.heading,
+                          heave=scenario.initial.get("heave", 0.0), roll=scenario.initial.get("roll", 0.0),
+                          pitch=scenario.initial.get("pitch", 0.0))
     controllers = []
     autopilot = None
     control = scenario.control

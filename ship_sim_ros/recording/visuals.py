@@ -20,8 +20,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from .cdr import CdrReader, CdrWriter
 
 __all__ = [
@@ -107,12 +105,14 @@ class HullOutline:
 
     @classmethod
     def from_ship_file(cls, path: str | Path) -> HullOutline:
-        """From a ship file's ``principal_particulars`` and ``mass`` (config/ships/*.yaml); KeyError if absent."""
-        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-        particulars, mass = data["principal_particulars"], data["mass"]
-        return cls.from_particulars(float(particulars["length_m"]), float(particulars["breadth_m"]),
-                                    float(particulars["depth_m"]), float(particulars["draught_m"]),
-                                    float(mass["kg_m"]), float(mass["lcg_m"]))
+        """From a ship file (config/ships/*.yaml), read and validated by :func:`ship_sim_ros.io.ship_file.load_ship`.
+
+        A missing or invalid file raises its one-line :class:`ship_sim_ros.io.config.ConfigError` (a ValueError).
+        """
+        from ..io.ship_file import load_ship  # the physics behind it only when a ship file is named
+
+        ship = load_ship(path)
+        return cls.from_particulars(ship.length, ship.breadth, ship.depth, ship.draught, ship.mass.kg, ship.mass.lcg)
 
     def _plan(self, z: float, breadth_scale: float) -> list[tuple[float, float, float]]:
         shoulder = self.x_fwd - self.bow_fraction * (self.x_fwd - self.x_aft)

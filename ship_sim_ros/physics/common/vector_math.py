@@ -3,7 +3,7 @@
 libm's ``cos`` and ``expm1`` are opaque calls: a loop that calls them runs one point at a time (≈ 7 and 6 ns per
 value here). Written as a range reduction and polynomials, the same functions are plain arithmetic that LLVM
 vectorises with the rest of the loop body (≈ 2.4 ns each on the development machine), which took the regular-wave
-Froude-Krylov evaluation from 45 to 30 µs (issue "Step 7").
+Froude-Krylov evaluation from 45 to 30 µs.
 
 Method (Muller, *Elementary Functions: Algorithms and Implementation*, 3rd ed., Birkhäuser 2016, ch. 11 and 12):
 

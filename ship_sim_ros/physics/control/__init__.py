@@ -1,1 +1,1 @@
-"""Controllers of the ship model: the heading autopilot."""
+"""Controllers of the ship model: the heading autopilot and the rudder schedules of the standard manoeuvres."""

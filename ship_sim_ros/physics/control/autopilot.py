@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 
 from ..common.kinematics import wrap_angle
-from ..manoeuvring.rudder import DEFAULT_MAX_RUDDER_ANGLE
+from ..vessel.manoeuvring_data import DEFAULT_MAX_RUDDER_ANGLE
 
 __all__ = ["HeadingAutopilot", "AutopilotController"]
 

@@ -1,11 +1,15 @@
 """Assembly of the wave-induced model of Koskinen (2012, eq. 8): the force models and the mass matrix.
 
-    (M + A∞) ν̇ = F_FK+restoring + F_gravity + F_memory + F_diffraction + F_roll damping (+ manoeuvring: step 4)
+    (M + A∞) ν̇ = F_FK+restoring + F_gravity + F_memory + F_diffraction + F_roll damping (+ manoeuvring, below)
 
-Viscous roll damping follows the ship file's ``roll_damping`` block (Ikeda, Himeno & Tanaka 1978, at the run's
+Viscous roll damping follows the ship's roll-damping specification (Ikeda, Himeno & Tanaka 1978, at the run's
 speed and at the roll natural frequency ``ω_φ = sqrt(m g GM / (I44 + A44∞))``; or decay-test coefficients; or
-a fraction of critical damping, ``B44 = 2ζ sqrt(C44 (I44 + A44∞))``). The Ikeda wave part is left out, since
-the memory force carries the radiation damping.
+a fraction of critical damping, ``B44 = 2ζ sqrt(C44 (I44 + A44∞))``; ``roll_damping.force``). The Ikeda wave part
+is left out, since the memory force carries the radiation damping.
+
+The hull mesh's pressure integrator is built once per model and shared by the hydrostatics (equilibrium, GM)
+and the Froude-Krylov force. The strip-theory section tables are cached on disk in ``cache_dir`` when the caller
+gives one (``None``: no disk cache).
 
 Radiation: the zero-speed strip-theory coefficients give the retardation functions and A∞ (Ogilvie's relation,
 the median over the frequency grid); A∞ joins the rigid-body mass matrix. The forward-speed terms of Salvesen,
@@ -45,10 +49,13 @@ limit, and strip theory adds only what departs from that limit at wave frequenci
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 from scipy.optimize import brentq
 
+from ..common.kinematics import initial_state
+from ..geometry.wetted_surface import WettedSurfaceIntegrator
 from ..hydrodynamics.diffraction import DiffractionForce
 from ..hydrodynamics.froude_krylov import FroudeKrylovRestoring
 from ..hydrodynamics.radiation import MemoryForce, RetardationFunctions, retardation_functions
@@ -56,7 +63,7 @@ from ..hydrodynamics.strip_theory import StripTheory
 from ..manoeuvring.hull_forces import HullManoeuvringForce
 from ..manoeuvring.propeller import PropellerForce
 from ..manoeuvring.rudder import RudderActuator, RudderForce
-from ..roll_damping.ikeda import RollDampingForce
+from ..roll_damping.force import RollDampingForce, roll_damping_from_specification
 from ..vessel.hydrostatics import Equilibrium, HydrostaticModel
 from ..vessel.ship import Ship
 from .rigid_body import ForceModel, Gravity, ShipDynamics, dof_indices
@@ -134,8 +141,7 @@ def self_propulsion_revolutions(hull: HullManoeuvringForce, propeller: Propeller
     its resistance ``R'_0``: the self-propulsion point at which free-running tests are run (SIMMAN 2008). The
     propeller's revolutions are left at the solution.
     """
-    state = np.zeros(12)
-    state[6] = speed
+    state = initial_state(speed=speed)
     with_resistance = HullManoeuvringForce(hull.coefficients, hull.length, hull.draught, hull.x_g, hull.rho,
                                            include_resistance=True)
     resistance = with_resistance.force(state, 0.0)[0]
@@ -195,54 +201,60 @@ _MANOEUVRING_BLOCK = np.ix_([1, 5], [1, 5])
 """Sway and yaw: the DOFs whose zero-frequency added mass is the manoeuvring model's."""
 
 
-def roll_natural_frequency(ship: Ship, roll_inertia: float, equilibrium: Equilibrium) -> float:
-    """``ω_φ = sqrt(m g GM / (I44 + A44))`` with GM from the pressure-integrated restoring moment."""
-    gm = HydrostaticModel(ship).metacentric_height(equilibrium)
+def roll_natural_frequency(ship: Ship, roll_inertia: float, equilibrium: Equilibrium,
+                           hydrostatics: HydrostaticModel | None = None) -> float:
+    """``ω_φ = sqrt(m g GM / (I44 + A44))`` with GM from the pressure-integrated restoring moment (of
+    ``hydrostatics``, the ship's calm-water model, built here when not given)."""
+    gm = (hydrostatics or HydrostaticModel(ship)).metacentric_height(equilibrium)
     if gm <= 0:
         raise ValueError(f"ship '{ship.name}' has GM {gm:.3f} m <= 0: no roll natural frequency for its roll damping")
     return float(np.sqrt(ship.mass.mass * ship.gravity * gm / roll_inertia))
 
 
-def roll_damping_force(ship: Ship, equilibrium: Equilibrium, speed: float, roll_inertia: float) -> RollDampingForce:
-    """The viscous roll damping force model of the ship file's ``roll_damping`` block."""
-    config = dict(ship.roll_damping or {})
-    mode = config.get("mode")
-    if mode == "critical_fraction":
-        omega = roll_natural_frequency(ship, roll_inertia, equilibrium)
-        return RollDampingForce.from_coefficients(2.0 * config["fraction"] * roll_inertia * omega)
-    if mode in ("ikeda_equivalent", "ikeda_quadratic"):
-        config.update(omega_rad_s=roll_natural_frequency(ship, roll_inertia, equilibrium), speed_m_s=speed)
-    return RollDampingForce.from_config(config, ship)
+def roll_damping_force(ship: Ship, equilibrium: Equilibrium, speed: float, roll_inertia: float,
+                       hydrostatics: HydrostaticModel | None = None) -> RollDampingForce:
+    """The viscous roll damping force model of the ship's roll-damping specification at ``speed``, with the roll
+    natural frequency (:func:`roll_natural_frequency`) for the modes that need it."""
+    if ship.roll_damping is None:
+        raise ValueError(f"ship '{ship.name}' has no roll damping specification")
+    return roll_damping_from_specification(
+        ship.roll_damping, ship, speed=speed, roll_inertia=roll_inertia,
+        roll_frequency=lambda: roll_natural_frequency(ship, roll_inertia, equilibrium, hydrostatics))
 
 
 def build_model(ship: Ship, waves, speed: float, dt: float, model: str = "3dof", options: ModelOptions | None = None,
-                extra_models: list[ForceModel] = (), equilibrium: Equilibrium | None = None) -> WaveInducedModel:
-    """Force models and mass matrix of one of :data:`MODELS` for one run (fixed step ``dt``)."""
+                extra_models: list[ForceModel] = (), equilibrium: Equilibrium | None = None,
+                cache_dir: str | Path | None = None) -> WaveInducedModel:
+    """Force models and mass matrix of one of :data:`MODELS` for one run (fixed step ``dt``); ``cache_dir``: the
+    strip-theory section tables' disk cache (``None``: none)."""
     if model not in MODELS:
         raise ValueError(f"model must be one of {', '.join(MODELS)}, found '{model}'")
     definition = MODELS[model]
     return build_wave_induced_model(ship, waves, speed, dt, definition.blocked_dofs, options, extra_models,
                                     equilibrium, manoeuvring=definition.manoeuvring,
-                                    free_surge=definition.free_surge)
+                                    free_surge=definition.free_surge, cache_dir=cache_dir)
 
 
 def build_wave_induced_model(ship: Ship, waves, speed: float, dt: float, blocked_dofs: list[int],
                              options: ModelOptions | None = None, extra_models: list[ForceModel] = (),
                              equilibrium: Equilibrium | None = None, manoeuvring: bool = False,
-                             free_surge: bool = False) -> WaveInducedModel:
+                             free_surge: bool = False, cache_dir: str | Path | None = None) -> WaveInducedModel:
     """Force models and mass matrix for one run (fixed step ``dt``) with any DOFs held.
 
     ``manoeuvring`` adds the MMG hull and rudder forces (and, with ``free_surge``, the resistance and the
-    propeller); see the module docstring for the added mass and the steady speed terms.
+    propeller); see the module docstring for the added mass and the steady speed terms. ``cache_dir`` is the
+    strip-theory section tables' disk cache (``None``: none).
     """
     options = options or ModelOptions()
-    eq = equilibrium or HydrostaticModel(ship).equilibrium()
-    models: list[ForceModel] = [FroudeKrylovRestoring(ship.body_mesh(), waves, ship.rho),
+    surface = WettedSurfaceIntegrator(ship.body_mesh())
+    hydrostatics = HydrostaticModel(ship, integrator=surface)
+    eq = equilibrium or hydrostatics.equilibrium()
+    models: list[ForceModel] = [FroudeKrylovRestoring(surface, waves, ship.rho),
                                 Gravity(ship.mass.mass, ship.gravity)]
     mass = ship.mass.mass_matrix()
     strip = retardation = None
     if options.radiation or options.diffraction:
-        strip = StripTheory(ship, equilibrium=eq)
+        strip = StripTheory(ship, equilibrium=eq, cache_dir=cache_dir)
     if options.radiation:
         retardation = zero_speed_retardation(strip)
         memory = MemoryForce(retardation, dt, forward_speed=speed, equilibrium_pitch=eq.pitch,
@@ -253,7 +265,7 @@ def build_wave_induced_model(ship: Ship, waves, speed: float, dt: float, blocked
         models.append(DiffractionForce(strip, waves))
     if options.roll_damping and ship.roll_damping is not None:
         roll_inertia = mass[3, 3]  # rigid body plus A44∞ when radiation is on
-        models.append(roll_damping_force(ship, eq, speed, roll_inertia))
+        models.append(roll_damping_force(ship, eq, speed, roll_inertia, hydrostatics))
     mmg = None
     if manoeuvring:
         mmg = manoeuvring_forces(ship, speed, free_surge)

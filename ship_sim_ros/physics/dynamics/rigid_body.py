@@ -19,7 +19,7 @@ import copy
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 import numba
 import numpy as np
@@ -29,6 +29,9 @@ from ..common.kinematics import DOF_NAMES, STATE_SIZE, euler_rates, rotation_mat
 
 __all__ = [
     "ForceModel",
+    "HistoryForceModel",
+    "StepHook",
+    "SignalSource",
     "Gravity",
     "ShipDynamics",
     "Simulation",
@@ -39,11 +42,43 @@ __all__ = [
 
 
 class ForceModel(Protocol):
-    """A force model: a name and a map from (state, time) to a body-frame ``[X, Y, Z, K, M, N]`` about G."""
+    """A force model: a name and a map from (state, time) to a body-frame ``[X, Y, Z, K, M, N]`` about G.
+
+    A force model may also have the optional hooks of :class:`HistoryForceModel`, :class:`StepHook` and
+    :class:`SignalSource`, which :class:`Simulation` calls on the models that have them.
+    """
 
     name: str
 
     def force(self, state: np.ndarray, t: float) -> np.ndarray: ...
+
+
+@runtime_checkable
+class HistoryForceModel(Protocol):
+    """A force model with a history (the radiation memory): started from the initial state, told every step."""
+
+    def reset(self, state: np.ndarray, t: float) -> None:
+        """Start the history at ``state`` and time ``t`` (the simulation's start)."""
+
+    def advance(self, state: np.ndarray, t: float) -> None:
+        """Record the accepted step that ended at ``state``, ``t``."""
+
+
+@runtime_checkable
+class StepHook(Protocol):
+    """Called once per step before the RK4 stages (a controller, or an actuator such as the steering gear), so that
+    the loads are piecewise constant over the step."""
+
+    def before_step(self, state: np.ndarray, t: float, dt: float) -> None:
+        """Act on the state at the step's start ``t``, for a step of ``dt``."""
+
+
+@runtime_checkable
+class SignalSource(Protocol):
+    """A force model with named scalar signals to record (the rudder angle and command)."""
+
+    def signals(self) -> dict[str, float]:
+        """The signals, held over the last step, by name."""
 
 
 class SimulationDiverged(RuntimeError):
@@ -113,9 +148,11 @@ def _axpy(a: float, x: np.ndarray, y: np.ndarray) -> np.ndarray:
 
 
 @numba.njit(cache=True)
-def _rk4_update(x: np.ndarray, h: float, k1: np.ndarray, k2: np.ndarray, k3: np.ndarray,
-                k4: np.ndarray) -> np.ndarray:
-    """``x + h/6 (k1 + 2 k2 + 2 k3 + k4)``."""
+def rk4_combine(x: np.ndarray | float, h: float, k1: np.ndarray | float, k2: np.ndarray | float,
+                k3: np.ndarray | float, k4: np.ndarray | float) -> np.ndarray | float:
+    """The classical RK4 update ``x + h/6 (k1 + 2 k2 + 2 k3 + k4)`` (Runge-Kutta, 4th order; Press et al.,
+    Numerical Recipes, eq. 17.1.3): of the whole state (arrays) or of one component (floats, as the compiled
+    manoeuvring loop calls it), with the same arithmetic either way."""
     return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
 
 
@@ -182,7 +219,7 @@ class Simulation:
     max_pitch = math.radians(80.0)
 
     def __init__(self, dynamics: ShipDynamics, state: np.ndarray, t: float = 0.0, dt: float = 0.05,
-                 controllers: Sequence = ()) -> None:
+                 controllers: Sequence[StepHook] = ()) -> None:
         if not dt > 0:
             raise ValueError(f"time step must be positive, found {dt}")
         self.dynamics = dynamics
@@ -193,14 +230,14 @@ class Simulation:
         self.dt = float(dt)
         self.last_forces: dict[str, np.ndarray] = {}
         # Force models with a history (the radiation memory) start it here and record every accepted step.
-        self._stateful = [m for m in dynamics.force_models if hasattr(m, "advance")]
+        self._stateful = [m for m in dynamics.force_models if isinstance(m, HistoryForceModel)]
         for model in self._stateful:
             model.reset(self.state, self.t)
         # Once per step, before the RK4 stages: controllers (an autopilot) first, then the actuators they command
-        # (force models with ``before_step``, the rudder), so that the loads are piecewise constant in the step.
+        # (force models that are step hooks, the rudder), so that the loads are piecewise constant in the step.
         self.controllers = list(controllers)
-        self._pre_step = self.controllers + [m for m in dynamics.force_models if hasattr(m, "before_step")]
-        self._signal_sources = [m for m in dynamics.force_models if hasattr(m, "signals")]
+        self._pre_step = self.controllers + [m for m in dynamics.force_models if isinstance(m, StepHook)]
+        self._signal_sources = [m for m in dynamics.force_models if isinstance(m, SignalSource)]
 
     def warm_up(self) -> None:
         """Step a copy once, so that every compiled kernel of the step is loaded (or compiled) now.
@@ -248,7 +285,7 @@ class Simulation:
         k2 = self._stage(dyn.derivative(_axpy(0.5 * h, k1, x), t + 0.5 * h), t)
         k3 = self._stage(dyn.derivative(_axpy(0.5 * h, k2, x), t + 0.5 * h), t)
         k4 = dyn.derivative(_axpy(h, k3, x), t + h)
-        new = _rk4_update(x, h, k1, k2, k3, k4)
+        new = rk4_combine(x, h, k1, k2, k3, k4)
         self._check(new, t + h)
         self.state = new
         self.t = t + h

@@ -9,16 +9,14 @@ with ``p = −ρ g z + p_dyn`` the undisturbed incident-wave pressure (Wheeler-s
 docs/conventions.md) and ``S_w(t)`` the part of the closed hull mesh below the incident-wave surface at the
 hull's instantaneous position. Gravity is a separate force model.
 
-The integral is exact for a pressure that is linear over each triangle: fully wet triangles are summed through
-one precomputed (6 × vertices) matrix, and the few triangles that the waterline cuts are clipped exactly where
-the linearly interpolated submergence vanishes. For calm water the pressure is linear in depth, so the
-hydrostatics of a polyhedral hull (a box, say) are exact at any mesh resolution.
+The integral is that of :class:`ship_sim_ros.physics.geometry.wetted_surface.WettedSurfaceIntegrator`, exact for a
+pressure linear over each triangle; in a regular wave or a sea of components the pressure at the vertices and the
+integral are one compiled call (:func:`_regular_wave_loads`, :func:`_irregular_wave_loads`).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numba
 import numpy as np
@@ -26,6 +24,7 @@ import numpy as np
 from ..common.kinematics import rotation_matrix
 from ..common.vector_math import COS_ARGUMENT_LIMIT, vector_cos
 from ..geometry.hull import TriangleMesh
+from ..geometry.wetted_surface import WettedSurfaceIntegrator, wetted_loads
 from ..sea.waves import (
     component_phase_constants,
     component_sums,
@@ -33,124 +32,7 @@ from ..sea.waves import (
     regular_wave_phase_constant,
 )
 
-__all__ = ["WettedSurfaceIntegrator", "WetSurface", "FroudeKrylovRestoring", "triangle_pressure_loads"]
-
-
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise cross product, cheaper than ``np.cross`` for the small arrays of the time step."""
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
-    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
-    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
-    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
-    return out
-
-
-def triangle_pressure_loads(corners: np.ndarray, pressures: np.ndarray, areas: np.ndarray,
-                            normals: np.ndarray) -> np.ndarray:
-    """Force and moment about the origin of a linear pressure on flat triangles, ``−∫ p [n, r × n] dA``.
-
-    For ``p`` linear over a triangle with corner values ``p_i`` at ``r_i`` (Zienkiewicz & Taylor, The Finite
-    Element Method, vol. 1, area-coordinate integrals):
-    ``∫ p dA = A/3 Σ p_i`` and ``∫ p r dA = A/12 (Σ p_i r_i + Σ p_i Σ r_j)``.
-
-    Args:
-        corners: (C, 3, 3) corner coordinates.
-        pressures: (C, 3) corner pressures.
-        areas: (C,) areas.
-        normals: (C, 3) outward unit normals.
-
-    Returns:
-        (C, 6) loads ``[Fx, Fy, Fz, Mx, My, Mz]``.
-    """
-    p_sum = pressures.sum(axis=1)
-    loads = np.empty((corners.shape[0], 6))
-    loads[:, :3] = -(areas * p_sum / 3.0)[:, None] * normals
-    first_moment = (areas / 12.0)[:, None] * (
-        np.einsum("cv,cvj->cj", pressures, corners) + p_sum[:, None] * corners.sum(axis=1)
-    )
-    loads[:, 3:] = -_cross(first_moment, normals)
-    return loads
-
-
-@dataclass(frozen=True)
-class WetSurface:
-    """The wetted part of a mesh as explicit triangles (for hydrostatics, not for the time step).
-
-    Attributes:
-        corners: (T, 3, 3) corners of the wet triangles, in the frame of the vertices given.
-        areas: (T,) areas.
-        normals: (T, 3) outward unit normals in that frame.
-        waterline: (W, 2, 3) waterline segments, oriented anticlockwise around the waterplane seen from above
-            (the wetted surface to their right... i.e. ``(end − start)·(ẑ × n) > 0``).
-    """
-
-    corners: np.ndarray
-    areas: np.ndarray
-    normals: np.ndarray
-    waterline: np.ndarray
-
-# A triangle's wetness code is w0 + 2 w1 + 4 w2 (w_i = 1 when corner i is wet). For the cut ones (codes 1 to 6), the
-# lone corner is the only wet one (codes 1, 2, 4) or the only dry one (codes 3, 5, 6).
-_LONE_CORNER = np.array([0, 0, 1, 2, 2, 1, 0, 0])
-_LONE_IS_WET = np.array([False, True, True, False, True, False, False, False])
-
-
-@numba.njit(cache=True)
-def _wetted_loads(vertex_loads: np.ndarray, vertices: np.ndarray, normals: np.ndarray, areas: np.ndarray,
-                  triangles: np.ndarray, submergence: np.ndarray, pressure: np.ndarray) -> np.ndarray:
-    """The loads of :meth:`WettedSurfaceIntegrator.loads`, compiled (numba): one pass over vertices and triangles.
-
-    Written as loops because, for the ~3000 triangles of a hull, numpy's fancy indexing of the few cut ones cost
-    more than the arithmetic (60 of the 90 µs of an evaluation, profiled); the cut triangles' vectors are formed
-    from the vertices on the fly, which reads far less memory than tables of them would.
-
-    A cut triangle adds ``s·(sub-triangle loads − share of the lone corner)`` (see
-    :meth:`WettedSurfaceIntegrator.loads`). With the lone corner r0, edges e1, e2 to the next corners in the
-    triangle's orientation, zero crossings at t1, t2 and corner pressures p0, p1', p2' of the sub-triangle (area
-    w = A t1 t2), :func:`triangle_pressure_loads` reduces to ``F = −w (Σp)/3 n`` and
-    ``M = −(w/12)[4 Σp r0 + (p1' + Σp) t1 e1 + (p2' + Σp) t2 e2] × n``; the share of the lone corner's pressure p0
-    in the assembled loads is ``−p0 [A/3 n, A/12 (r0 + r0 + r1 + r2) × n]``.
-    """
-    wet = np.empty(submergence.size, dtype=np.int8)
-    wet_pressure = np.empty(submergence.size)
-    for v in range(submergence.size):
-        wet[v] = 1 if submergence[v] > 0.0 else 0
-        wet_pressure[v] = pressure[v] if submergence[v] > 0.0 else 0.0
-    loads = np.dot(vertex_loads, wet_pressure)
-    lever = np.empty(3)
-    for c in range(triangles.shape[0]):
-        code = wet[triangles[c, 0]] + 2 * wet[triangles[c, 1]] + 4 * wet[triangles[c, 2]]
-        if code == 0 or code == 7:
-            continue
-        lone = _LONE_CORNER[code]
-        i0, i1, i2 = triangles[c, lone], triangles[c, (lone + 1) % 3], triangles[c, (lone + 2) % 3]
-        d0, p0 = submergence[i0], pressure[i0]
-        t1 = d0 / (d0 - submergence[i1])
-        t2 = d0 / (d0 - submergence[i2])
-        p1 = p0 + t1 * (pressure[i1] - p0)
-        p2 = p0 + t2 * (pressure[i2] - p0)
-        sign = 1.0 if _LONE_IS_WET[code] else -1.0
-        area = areas[c]
-        weight = sign * area * t1 * t2
-        p_sum = p0 + p1 + p2
-        share = sign * p0  # the lone corner's pressure, removed with the sign of the correction
-        force_coefficient = weight * p_sum / -3.0 + share * area / 3.0
-        c0 = weight * p_sum / -3.0 + share * area / 6.0
-        c1 = weight * (p1 + p_sum) * t1 / -12.0
-        c2 = weight * (p2 + p_sum) * t2 / -12.0
-        share_sum = share * area / 12.0
-        for j in range(3):
-            r0 = vertices[i0, j]
-            lever[j] = (c0 * r0 + c1 * (vertices[i1, j] - r0) + c2 * (vertices[i2, j] - r0)
-                        + share_sum * (vertices[i1, j] + vertices[i2, j]))
-        nx, ny, nz = normals[c, 0], normals[c, 1], normals[c, 2]
-        loads[0] += force_coefficient * nx
-        loads[1] += force_coefficient * ny
-        loads[2] += force_coefficient * nz
-        loads[3] += lever[1] * nz - lever[2] * ny
-        loads[4] += lever[2] * nx - lever[0] * nz
-        loads[5] += lever[0] * ny - lever[1] * nx
-    return loads
+__all__ = ["FroudeKrylovRestoring"]
 
 
 @numba.njit(cache=True)
@@ -160,7 +42,7 @@ def _regular_wave_loads(vertices: np.ndarray, radius: float, rotation: np.ndarra
     """Froude-Krylov and restoring loads in a regular wave (or calm sea), world positions to loads in one kernel.
 
     ``p = ρ g (ζ − z) + ρ g ζ (F − 1)`` at each vertex (``WaveField.elevation_and_pressure``'s pressure, from
-    :func:`waves.regular_wave_depth_factors`), then :func:`_wetted_loads`. The phase at a vertex is taken relative
+    :func:`waves.regular_wave_depth_factors`), then :func:`wetted_loads`. The phase at a vertex is taken relative
     to G, ``(Rᵀk)·r + θ(G)``, with θ(G) modulo 2π, so that its cosine (:func:`vector_math.vector_cos`, in a loop
     that vectorises) sees arguments of at most ``k·radius + 2π``; ``radius`` bounds |r| over the vertices.
     """
@@ -189,7 +71,7 @@ def _regular_wave_loads(vertices: np.ndarray, radius: float, rotation: np.ndarra
     for v in range(n):
         submergence[v] = zeta[v] - height[v]
         pressure[v] = ((zeta[v] - height[v]) + zeta[v] * factor[v]) * rho_g
-    return _wetted_loads(vertex_loads, vertices, normals, areas, triangles, submergence, pressure)
+    return wetted_loads(vertex_loads, vertices, normals, areas, triangles, submergence, pressure)
 
 
 @numba.njit(cache=True)
@@ -199,7 +81,7 @@ def _irregular_wave_loads(vertices: np.ndarray, rotation: np.ndarray, position: 
     """Froude-Krylov and restoring loads in a sea of N ≥ 2 components (``WaveField.component_parameters``).
 
     The pressure of ``WaveField.elevation_and_pressure`` (its component sums, :func:`waves.component_sums`, in the
-    field's working precision) with phases relative to G, at the vertices, then :func:`_wetted_loads`; one compiled
+    field's working precision) with phases relative to G, at the vertices, then :func:`wetted_loads`; one compiled
     call from the ship's position to the loads.
     """
     phase, omega, kx, ky, kx_w, ky_w, a_w, k_w, near_w, far_w, k_far_w, has_far, depth = wave
@@ -220,131 +102,7 @@ def _irregular_wave_loads(vertices: np.ndarray, rotation: np.ndarray, position: 
     for v in range(n):
         submergence[v] = zeta[v] - height[v]
         pressure[v] = ((zeta[v] - height[v]) + correction[v]) * rho_g
-    return _wetted_loads(vertex_loads, vertices, normals, areas, triangles, submergence, pressure)
-
-
-class WettedSurfaceIntegrator:
-    """Pressure integration over the wetted part of a closed body-frame mesh (origin at G).
-
-    Precomputes, once, the linear map from vertex pressures to the 6-vector load of a fully wet mesh. Each
-    evaluation then costs one matrix-vector product plus an exact clip of the triangles the waterline cuts.
-    """
-
-    def __init__(self, mesh: TriangleMesh) -> None:
-        self.mesh = mesh
-        self._vertices = np.ascontiguousarray(mesh.vertices)
-        # Homogeneous coordinates: world = [R | x_G] @ [r; 1] is one small matrix product.
-        self._vertices_h = np.ascontiguousarray(np.vstack([mesh.vertices.T, np.ones(mesh.vertices.shape[0])]))
-        self._triangles = mesh.triangles
-        self._corner_columns = tuple(np.ascontiguousarray(mesh.triangles[:, i]) for i in range(3))
-        # _rolled[k, l] lists triangle k's corners starting at corner l, orientation kept.
-        self._rolled = np.stack([np.roll(mesh.triangles, -shift, axis=1) for shift in range(3)], axis=1)
-        self._areas = mesh.areas
-        self._normals = mesh.normals
-        corners = self._vertices[self._triangles]
-        corner_sum = corners.sum(axis=1)
-        # Per triangle and corner: d(load)/d(p_corner), from triangle_pressure_loads.
-        per_corner = np.empty((self._triangles.shape[0], 3, 6))
-        per_corner[:, :, :3] = -(self._areas / 3.0)[:, None, None] * self._normals[:, None, :]
-        lever = (self._areas / 12.0)[:, None, None] * (corners + corner_sum[:, None, :])
-        per_corner[:, :, 3:] = -_cross(lever, self._normals[:, None, :])
-        assembled = np.zeros((self._vertices.shape[0], 6))
-        np.add.at(assembled, self._triangles.ravel(), per_corner.reshape(-1, 6))
-        self._vertex_loads = np.ascontiguousarray(assembled.T)  # (6, Nv): the loads per unit vertex pressure
-        self._triangles_c = np.ascontiguousarray(self._triangles, dtype=np.int32)
-        self._radius = float(np.sqrt((self._vertices ** 2).sum(axis=1)).max()) if self._vertices.size else 0.0
-        self._normals_c = np.ascontiguousarray(self._normals, dtype=np.float64)
-
-    @property
-    def vertices(self) -> np.ndarray:
-        """(Nv, 3) body-frame vertices."""
-        return self._vertices
-
-    def world_vertices(self, rotation: np.ndarray, position: np.ndarray) -> np.ndarray:
-        """(Nv, 3) vertices in the world frame for a body at ``position`` with body-to-world ``rotation``."""
-        return self._vertices @ rotation.T + position
-
-    def world_coordinates(self, rotation: np.ndarray, position: np.ndarray) -> np.ndarray:
-        """(3, Nv) world x, y, z rows of the vertices: the same as :meth:`world_vertices`, laid out for speed."""
-        transform = np.empty((3, 4))
-        transform[:, :3] = rotation
-        transform[:, 3] = position
-        return transform @ self._vertices_h
-
-    def _cut_triangles(self, wet: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The triangles the waterline cuts, the index of their lone corner, and whether it is the wet one."""
-        wet8 = wet.view(np.int8)
-        c0, c1, c2 = self._corner_columns
-        code = wet8[c0] + 2 * wet8[c1] + 4 * wet8[c2]
-        cut = np.flatnonzero((code != 0) & (code != 7))
-        code = code[cut]
-        return cut, _LONE_CORNER[code], _LONE_IS_WET[code]
-
-    def loads(self, submergence: np.ndarray, pressure: np.ndarray) -> np.ndarray:
-        """Body-frame ``[F, M_G]`` of the pressure over the part of the mesh where ``submergence > 0``.
-
-        Args:
-            submergence: (Nv,) local incident-wave elevation minus vertex height, positive when wet.
-            pressure: (Nv,) total pressure at the vertices (its linear interpolant is integrated).
-
-        The fully wet triangles come from one matrix-vector product of the wet vertex pressures. A cut
-        triangle with one lone corner (the only wet one, or the only dry one) is split at the zero of the
-        interpolated submergence along its two edges from that corner; the sub-triangle at the lone corner
-        is added (lone corner wet) or removed from the whole triangle (lone corner dry). The assembled product
-        already holds that triangle's share of the lone corner's pressure (wet) or lacks it (dry), so the
-        correction is ``s·(sub-triangle − share of the lone corner)`` with ``s = ±1``.
-        """
-        return _wetted_loads(self._vertex_loads, self._vertices, self._normals_c, self._areas, self._triangles_c,
-                             np.ascontiguousarray(submergence, dtype=np.float64),
-                             np.ascontiguousarray(pressure, dtype=np.float64))
-
-    def irregular_wave_loads(self, rotation: np.ndarray, position: np.ndarray, t: float, wave_parameters: tuple,
-                             rho_g: float) -> np.ndarray:
-        """:meth:`loads` of the pressure of N ≥ 2 components (``WaveField.component_parameters``), fused (compiled)."""
-        return _irregular_wave_loads(self._vertices, rotation, position, t, wave_parameters, rho_g,
-                                     self._vertex_loads, self._normals_c, self._areas, self._triangles_c)
-
-    def regular_wave_loads(self, rotation: np.ndarray, position: np.ndarray, t: float, wave_parameters: np.ndarray,
-                           rho_g: float) -> np.ndarray:
-        """:meth:`loads` of the pressure of a regular wave (``WaveField.regular_parameters``), fused (compiled)."""
-        return _regular_wave_loads(self._vertices, self._radius, rotation, position, t, wave_parameters, rho_g,
-                                   self._vertex_loads, self._normals_c, self._areas, self._triangles_c)
-
-    def wet_surface(self, points: np.ndarray, submergence: np.ndarray) -> WetSurface:
-        """The wetted triangles and the waterline, with corners taken from ``points`` (e.g. world vertices).
-
-        ``points`` must be a rigid motion of the body-frame vertices; normals are recomputed in their frame.
-        Cut triangles are split exactly as in :meth:`loads`.
-        """
-        wet = submergence > 0.0
-        pieces = [points[self._triangles[wet[self._triangles].all(axis=1)]]]
-        cut, lone, lone_is_wet = self._cut_triangles(wet)
-        waterline = np.empty((0, 2, 3))
-        if cut.size:
-            triangles = self._rolled[cut, lone]
-            d = submergence[triangles]
-            t1 = d[:, 0] / (d[:, 0] - d[:, 1])
-            t2 = d[:, 0] / (d[:, 0] - d[:, 2])
-            r = points[triangles]
-            s1 = r[:, 0] + t1[:, None] * (r[:, 1] - r[:, 0])
-            s2 = r[:, 0] + t2[:, None] * (r[:, 2] - r[:, 0])
-            dry = ~lone_is_wet
-            pieces += [np.stack([r[:, 0], s1, s2], axis=1)[lone_is_wet],
-                       np.stack([s1, r[:, 1], r[:, 2]], axis=1)[dry], np.stack([s1, r[:, 2], s2], axis=1)[dry]]
-            waterline = np.stack([s1, s2], axis=1)
-            seg_normals = _cross(r[:, 1] - r[:, 0], r[:, 2] - r[:, 0])
-            # Anticlockwise seen from above: along z × n, n the outward normal of the cut triangle.
-            tangent = np.stack([-seg_normals[:, 1], seg_normals[:, 0], np.zeros(len(seg_normals))], axis=1)
-            flip = np.einsum("ij,ij->i", waterline[:, 1] - waterline[:, 0], tangent) < 0.0
-            waterline[flip] = waterline[flip][:, ::-1]
-        corners = np.concatenate(pieces)
-        cross = _cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
-        double_area = np.linalg.norm(cross, axis=1)
-        keep = double_area > 0.0
-        corners, cross, double_area = corners[keep], cross[keep], double_area[keep]
-        return WetSurface(corners=corners, areas=0.5 * double_area, normals=cross / double_area[:, None],
-                          waterline=waterline)
-
+    return wetted_loads(vertex_loads, vertices, normals, areas, triangles, submergence, pressure)
 
 class FroudeKrylovRestoring:
     """Force model: incident-wave (Froude-Krylov) plus hydrostatic restoring pressure loads, body frame, about G.
@@ -355,8 +113,10 @@ class FroudeKrylovRestoring:
 
     name = "froude_krylov"
 
-    def __init__(self, mesh: TriangleMesh, wave, rho: float) -> None:
-        self.integrator = WettedSurfaceIntegrator(mesh)
+    def __init__(self, surface: TriangleMesh | WettedSurfaceIntegrator, wave, rho: float) -> None:
+        """``surface``: the closed body-frame hull mesh (origin at G), or its integrator when the model assembly
+        shares one with the hydrostatics."""
+        self.integrator = surface if isinstance(surface, WettedSurfaceIntegrator) else WettedSurfaceIntegrator(surface)
         self.wave = wave
         self.rho = float(rho)
         regular = getattr(wave, "regular_parameters", None)
@@ -364,13 +124,18 @@ class FroudeKrylovRestoring:
         components = getattr(wave, "component_parameters", None)
         self._components = components() if components is not None and self._regular is None else None
         self._rho_g = self.rho * getattr(wave, "g", 0.0)
+        self._vertices = self.integrator.vertices
+        self._radius = self.integrator.radius
+        self._kernel_data = self.integrator.kernel_data
 
     def force(self, state: np.ndarray, t: float) -> np.ndarray:
         rotation = rotation_matrix(state[3], state[4], state[5])
         if self._regular is not None:
-            return self.integrator.regular_wave_loads(rotation, state[:3], t, self._regular, self._rho_g)
+            return _regular_wave_loads(self._vertices, self._radius, rotation, state[:3], t, self._regular,
+                                       self._rho_g, *self._kernel_data)
         if self._components is not None:
-            return self.integrator.irregular_wave_loads(rotation, state[:3], t, self._components, self._rho_g)
+            return _irregular_wave_loads(self._vertices, rotation, state[:3], t, self._components, self._rho_g,
+                                         *self._kernel_data)
         x, y, z = self.integrator.world_coordinates(rotation, state[:3])
         elevation, pressure = self.wave.elevation_and_pressure(x, y, z, t, self.rho)
         return self.integrator.loads(elevation - z, pressure)

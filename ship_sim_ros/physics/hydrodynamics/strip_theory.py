@@ -23,6 +23,10 @@ carry over. Surge has no strip-theory coefficients.
 
 Section geometry comes from the hull at its calm-water equilibrium: at each station the waterline breadth, the
 draught below the local waterline and the immersed area (whose coefficient σ = S/(BT) fixes the Lewis form).
+
+The section tables may be cached on disk, in a directory the caller passes (``cache_dir``; ``None``: no disk
+cache), keyed by the immersed geometry, the frequency grid and the water. The application chooses the directory
+(``ship_sim_ros.io.cache.default_cache_directory``); the physics reads no environment.
 """
 
 from __future__ import annotations
@@ -36,51 +40,23 @@ from pathlib import Path
 
 import numpy as np
 
+from ..geometry.sections import SectionGeometry
 from ..vessel.hydrostatics import Equilibrium, HydrostaticModel
 from ..vessel.ship import Ship
 from .sections import infinite_frequency_added_mass, lewis_coefficients, section_coefficients, transfer_roll_reference
 
-__all__ = ["SectionGeometry", "section_geometry", "SectionTables", "StripTheory", "default_frequency_grid"]
+__all__ = ["section_geometry", "SectionTables", "StripTheory", "default_frequency_grid"]
 
 _KINDS = ("a22", "b22", "a33", "b33", "a44", "b44", "a24", "b24")
 
 
-@dataclass(frozen=True)
-class SectionGeometry:
-    """Immersed section properties at the calm waterline, per station.
-
-    Attributes:
-        x: (S,) longitudinal positions from G [m] (body frame).
-        breadth: (S,) waterline breadths [m].
-        draught: (S,) draughts below the local waterline [m].
-        area: (S,) immersed areas [m²].
-        centroid_depth: (S,) depth of the immersed area's centroid below the waterline [m] (>= 0).
-        waterline_height_of_g: height of G above the calm waterline [m] (the roll reference of the 2D data is
-            moved there).
-    """
-
-    x: np.ndarray
-    breadth: np.ndarray
-    draught: np.ndarray
-    area: np.ndarray
-    centroid_depth: np.ndarray
-    waterline_height_of_g: float
-
-    @property
-    def area_coefficient(self) -> np.ndarray:
-        bt = self.breadth * self.draught
-        return np.divide(self.area, bt, out=np.full_like(bt, math.pi / 4), where=bt > 0)
-
-
-def section_geometry(ship: Ship, equilibrium: Equilibrium | None = None) -> SectionGeometry:
-    """Sections of ``ship`` cut at its calm-water equilibrium waterline (trim included, heel ignored)."""
-    eq = equilibrium or HydrostaticModel(ship).equilibrium()
+def section_geometry(ship: Ship, equilibrium: Equilibrium) -> SectionGeometry:
+    """Sections of ``ship`` cut at its calm-water equilibrium waterline (trim included, heel ignored), x from G."""
     g = ship.centre_of_gravity
     x_body = ship.hull.stations - g[0]
-    # Height of the waterline above the keel at each station: G is at eq.z above the calm surface.
-    immersed = ship.hull.immersed_sections(g[2] - eq.z + x_body * math.tan(eq.pitch))
-    breadth, draught, area, centroid = immersed.breadth, immersed.draught, immersed.area, immersed.centroid_depth
-    return SectionGeometry(x_body, breadth, draught, area, centroid, float(eq.z))
+    # Height of the waterline above the keel at each station: G is at equilibrium.z above the calm surface.
+    immersed = ship.hull.immersed_sections(g[2] - equilibrium.z + x_body * math.tan(equilibrium.pitch))
+    return SectionGeometry.from_immersed(x_body, immersed)
 
 
 def default_frequency_grid(ship: Ship, n: int = 200) -> np.ndarray:
@@ -95,16 +71,19 @@ class SectionTables:
     """2D coefficients of every section on a frequency grid, roll terms about G, and their x-derivatives.
 
     ``values[kind]`` is (S, W) for kind in a22, b22, a33, b33, a44, b44, a24, b24; ``infinite`` holds the
-    ω → ∞ added masses (S,) of a22, a33, a44, a24 (about G).
+    ω → ∞ added masses (S,) of a22, a33, a44, a24 (about G), ``waterline_height_of_g`` the height of G above the
+    calm waterline [m], to which the roll reference of the 2D data is moved.
     """
 
     omega: np.ndarray
     geometry: SectionGeometry
     values: dict[str, np.ndarray]
     infinite: dict[str, np.ndarray]
+    waterline_height_of_g: float
 
 
-def _compute_tables(ship: Ship, omega: np.ndarray, geometry: SectionGeometry) -> SectionTables:
+def _compute_tables(ship: Ship, omega: np.ndarray, geometry: SectionGeometry,
+                    waterline_height_of_g: float) -> SectionTables:
     geo = geometry
     live = (geo.breadth > 1e-6 * ship.breadth) & (geo.draught > 1e-6 * ship.draught)
     values = {kind: np.zeros((geo.x.size, omega.size)) for kind in _KINDS}
@@ -112,7 +91,7 @@ def _compute_tables(ship: Ship, omega: np.ndarray, geometry: SectionGeometry) ->
     if np.any(live):
         coeffs = section_coefficients(geo.breadth[live], geo.draught[live], geo.area_coefficient[live], omega,
                                       rho=ship.rho, gravity=ship.gravity)
-        z_g = geo.waterline_height_of_g
+        z_g = waterline_height_of_g
         for kind in ("a22", "b22", "a33", "b33"):
             values[kind][live] = getattr(coeffs, kind)
         for c in ("a", "b"):
@@ -124,35 +103,35 @@ def _compute_tables(ship: Ship, omega: np.ndarray, geometry: SectionGeometry) ->
         infinite["a22"][live], infinite["a33"][live] = inf.a22, inf.a33
         a24, a44 = transfer_roll_reference(inf.a22, inf.a24, inf.a44, z_g)
         infinite["a24"][live], infinite["a44"][live] = a24, a44
-    return SectionTables(omega, geo, values, infinite)
+    return SectionTables(omega, geo, values, infinite, waterline_height_of_g)
 
 
-def _cache_key(ship: Ship, omega: np.ndarray, geometry: SectionGeometry) -> str:
+def _cache_key(ship: Ship, omega: np.ndarray, geometry: SectionGeometry, waterline_height_of_g: float) -> str:
     digest = hashlib.sha256()
-    for array in (omega, geometry.x, geometry.breadth, geometry.draught, geometry.area):
+    for array in (omega, geometry.x, geometry.breadth, geometry.draught, geometry.area_coefficient,
+                  geometry.centroid_depth):
         digest.update(np.ascontiguousarray(array, float).tobytes())
-    digest.update(repr((ship.rho, ship.gravity, geometry.waterline_height_of_g, "strip-v1")).encode())
+    digest.update(repr((ship.rho, ship.gravity, float(waterline_height_of_g), "strip-v2")).encode())
     return digest.hexdigest()[:32]
-
-
-def cache_directory() -> Path:
-    """Where section tables are cached: ``$SHIP_SIM_CACHE`` or ``~/.cache/ship_sim_ros``."""
-    return Path(os.environ.get("SHIP_SIM_CACHE", Path.home() / ".cache" / "ship_sim_ros"))
 
 
 class StripTheory:
     """3D strip-theory coefficients of one ship (Salvesen, Tuck & Faltinsen 1970).
 
-    The section tables are cached on disk, keyed by the hull's immersed geometry, the frequency grid and the
-    water (so by the content of the ship file, not its name): a second start reuses them.
+    With a ``cache_dir`` the section tables are cached on disk there, keyed by the hull's immersed geometry, the
+    frequency grid and the water (so by the content of the ship file, not its name): a second start reuses them.
+    A cache file that cannot be read or unpickled (a stale or older one) is recomputed and replaced. ``None``
+    (the default): no disk cache.
     """
 
     def __init__(self, ship: Ship, omega: np.ndarray | None = None, equilibrium: Equilibrium | None = None,
-                 use_cache: bool = True) -> None:
+                 cache_dir: str | Path | None = None) -> None:
         self.ship = ship
         self.omega = default_frequency_grid(ship) if omega is None else np.asarray(omega, float)
-        geometry = section_geometry(ship, equilibrium)
-        self.tables = self._load_tables(geometry, use_cache)
+        eq = equilibrium or HydrostaticModel(ship).equilibrium()
+        geometry = section_geometry(ship, eq)
+        self.cache_dir = None if cache_dir is None else Path(cache_dir)
+        self.tables = self._load_tables(geometry, float(eq.z))
         self._x = geometry.x
         self._integrals = {
             (kind, power): np.trapezoid(self.tables.values[kind] * (self._x**power)[:, None], self._x, axis=0)
@@ -163,17 +142,18 @@ class StripTheory:
             for kind in ("a22", "a33", "a44", "a24") for power in (0, 1, 2)
         }
 
-    def _load_tables(self, geometry: SectionGeometry, use_cache: bool) -> SectionTables:
-        if not use_cache:
-            return _compute_tables(self.ship, self.omega, geometry)
-        path = cache_directory() / f"sections-{_cache_key(self.ship, self.omega, geometry)}.pkl"
+    def _load_tables(self, geometry: SectionGeometry, waterline_height_of_g: float) -> SectionTables:
+        if self.cache_dir is None:
+            return _compute_tables(self.ship, self.omega, geometry, waterline_height_of_g)
+        key = _cache_key(self.ship, self.omega, geometry, waterline_height_of_g)
+        path = self.cache_dir / f"sections-{key}.pkl"
         if path.is_file():
             try:
                 with path.open("rb") as handle:
                     return pickle.load(handle)
             except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError):  # a stale or older cache
                 pass
-        tables = _compute_tables(self.ship, self.omega, geometry)
+        tables = _compute_tables(self.ship, self.omega, geometry, waterline_height_of_g)
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
             temporary = path.with_suffix(f".{os.getpid()}.tmp")

@@ -49,21 +49,22 @@ that call it (propeller.py, rudder.py, analysis/manoeuvres.py) or their compiled
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, fields
+from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numba
 import numpy as np
 
 from ..common.constants import RHO_SEAWATER
+from ..vessel.manoeuvring_data import MMGHullCoefficients
 
 __all__ = [
+    "planar_load",
     "MMG_SIGNS",
     "RUDDER_ANGLE_CONVENTION",
     "body_to_mmg",
     "mmg_to_body",
     "planar_mmg_to_body",
-    "MMGHullCoefficients",
     "MMGKinematics",
     "mmg_kinematics",
     "mmg_kinematics_kernel",
@@ -124,71 +125,6 @@ def planar_mmg_to_body(x: float, y: float, n: float) -> tuple[float, float, floa
 def mmg_to_body(values: Sequence[float] | np.ndarray) -> np.ndarray:
     """MMG-frame components to REP 103 body-frame components: ``Y = −Y_mmg``, ``N = −N_mmg`` (:func:`body_to_mmg`)."""
     return _flip(values)
-
-
-@dataclass(frozen=True)
-class MMGHullCoefficients:
-    """Non-dimensional MMG hull coefficients, in the MMG frame (Y&Y 2015, hull force model; its notation).
-
-    Forces are made non-dimensional with ``½ρ L d U²`` and the yaw moment with ``½ρ L² d U²``; ``v' = v_m/U`` and
-    ``r' = r L/U`` with ``v_m`` the lateral velocity at midships and ``U = sqrt(u² + v_m²)``:
-
-        X'_H = −R'_0 + X'_vv v'² + X'_vr v'r' + X'_rr r'² + X'_vvvv v'⁴
-        Y'_H = Y'_v v' + Y'_r r' + Y'_vvv v'³ + Y'_vvr v'²r' + Y'_vrr v'r'² + Y'_rrr r'³
-               + Y'_v|v| v'|v'| + Y'_r|r| r'|r'|
-        N'_H = N'_v v' + N'_r r' + N'_vvv v'³ + N'_vvr v'²r' + N'_vrr v'r'² + N'_rrr r'³
-               + N'_v|v| v'|v'| + N'_r|r| r'|r'|
-
-    The modulus terms (``Y_vav`` = Y'_v|v| etc.) are not in Y&Y; they carry the Kijima et al. (1990) regression
-    (:func:`kijima_hull_coefficients`) and are zero for captive-test data in the Y&Y form.
-
-    Added masses ``m_x, m_y`` are non-dimensional with ``½ρ L² d`` and ``J_z`` with ``½ρ L⁴ d``; they act at
-    midships (Y&Y 2015, equations of motion).
-    """
-
-    R0: float = 0.0
-    X_vv: float = 0.0
-    X_vr: float = 0.0
-    X_rr: float = 0.0
-    X_vvvv: float = 0.0
-    Y_v: float = 0.0
-    Y_r: float = 0.0
-    Y_vvv: float = 0.0
-    Y_vvr: float = 0.0
-    Y_vrr: float = 0.0
-    Y_rrr: float = 0.0
-    Y_vav: float = 0.0
-    Y_rar: float = 0.0
-    N_v: float = 0.0
-    N_r: float = 0.0
-    N_vvv: float = 0.0
-    N_vvr: float = 0.0
-    N_vrr: float = 0.0
-    N_rrr: float = 0.0
-    N_vav: float = 0.0
-    N_rar: float = 0.0
-    m_x: float = 0.0
-    m_y: float = 0.0
-    J_z: float = 0.0
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "_kernel_data", tuple(float(getattr(self, f.name)) for f in fields(self)))
-
-    @property
-    def kernel_data(self) -> tuple[float, ...]:
-        """The coefficients as a tuple of floats in field order (R0, X_vv, …, N_rar, m_x, m_y, J_z), the form
-        :func:`hull_forces_kernel` takes (a tuple rather than an array: compiled code passes it by value, with
-        none of the reference counting an array costs on every call)."""
-        return self._kernel_data
-
-    @classmethod
-    def from_mapping(cls, mapping: Mapping[str, float]) -> MMGHullCoefficients:
-        """Build from a mapping keyed by the field names (for example a YAML ``hull:`` block); unknown keys fail."""
-        names = {f.name for f in fields(cls)}
-        unknown = sorted(set(mapping) - names)
-        if unknown:
-            raise ValueError(f"unknown MMG hull coefficient(s) {unknown}; expected some of {sorted(names)}")
-        return cls(**{k: float(v) for k, v in mapping.items()})
 
 
 @dataclass(frozen=True)
@@ -277,6 +213,16 @@ def hull_forces_mmg(coefficients: MMGHullCoefficients, kinematics: MMGKinematics
     return hull_forces_kernel(coefficients.kernel_data, float(kinematics.v_dash), float(kinematics.r_dash),
                               float(kinematics.U), float(length), float(draught), float(rho),
                               bool(include_resistance))
+
+
+def planar_load(surge: float, sway: float, roll: float, yaw: float) -> np.ndarray:
+    """The body-frame 6-vector ``[X, Y, 0, K, 0, N]`` of a manoeuvring force (no heave force, no pitch moment)."""
+    out = np.zeros(6)
+    out[0] = surge
+    out[1] = sway
+    out[3] = roll
+    out[5] = yaw
+    return out
 
 
 @numba.njit(cache=True)
@@ -498,9 +444,4 @@ class HullManoeuvringForce:
 
     def force(self, state: np.ndarray, t: float) -> np.ndarray:
         x, y, k, n = hull_force_kernel(float(state[6]), float(state[7]), float(state[11]), *self.kernel_arguments())
-        out = np.zeros(6)
-        out[0] = x
-        out[1] = y
-        out[3] = k
-        out[5] = n
-        return out
+        return planar_load(x, y, k, n)

@@ -6,12 +6,9 @@ The thrust of each screw in open water (Y&Y 2015, propeller force model):
 
 and the hull sees ``X_P = (1 − t_P) Σ T`` with t_P the thrust deduction. The effective wake fraction in
 manoeuvring depends on the geometric inflow angle at the propeller ``β_P = β − x'_P r'`` (MMG frame, β the drift
-angle at midships, x'_P the effective longitudinal position of the propeller over L_pp). Two wake models:
-
-* ``"mmg"`` (Y&Y 2015): ``(1 − w_P)/(1 − w_P0) = 1 + [1 − exp(−C_1 |β_P|)] (C_2 − 1)``, with C_2 taking
-  the value ``C2_plus`` for β_P > 0 and ``C2_minus`` for β_P < 0;
-* ``"exponential"`` (the earlier MMG form, e.g. Kijima et al. 1990; Hirano 1980): ``w_P = w_P0 exp(−4 β_P²)``
-  (the coefficient 4 is ``exponential_coefficient``).
+angle at midships, x'_P the effective longitudinal position of the propeller over L_pp), by the ``"mmg"``
+(Y&Y 2015) or ``"exponential"`` (Kijima et al. 1990; Hirano 1980) wake model of
+:mod:`ship_sim_ros.physics.vessel.manoeuvring_data`, where the data (:class:`PropellerParameters`) lives.
 
 Only the first quadrant (u ≥ 0, n > 0) is modelled: a screw with n ≤ 0 gives no thrust.
 
@@ -20,7 +17,7 @@ its hub position (x, y, z) relative to G, so it also gives a yaw moment ``N = �
 different revolutions) and a pitch moment ``M = z T (1 − t_P)``.
 
 The formulas are numba kernels (``njit(cache=True)``, no fastmath) on plain floats and the tuple of floats
-:attr:`PropellerParameters.kernel_data`: :func:`wake_fraction_mmg`, :func:`wake_fraction_exponential`,
+:attr:`PropellerParameters.kernel_data` (with the wake kernels of ``vessel.manoeuvring_data``):
 :func:`propeller_wake`, :func:`advance_ratio`, :func:`thrust_coefficient`, :func:`screw_thrust` and
 :func:`propeller_load_kernel`. Per-call Python overhead dominated the profile of the 3-DOF manoeuvring integrator
 (about 33 µs per derivative evaluation), so :class:`PropellerForce`, the rudder's slipstream
@@ -38,75 +35,19 @@ import numba
 import numpy as np
 
 from ..common.constants import RHO_SEAWATER
+from ..vessel.manoeuvring_data import PropellerParameters, wake_of_inflow_angle
 from .hull_forces import KINEMATICS_MIN_SPEED, MMGKinematics, mmg_kinematics, mmg_kinematics_kernel
 
 __all__ = [
-    "PropellerParameters",
     "PropellerOperatingPoint",
     "thrust_coefficient",
     "advance_ratio",
-    "wake_fraction_mmg",
-    "wake_fraction_exponential",
-    "WAKE_MODELS",
     "propeller_wake",
     "screw_thrust",
     "propeller_load_kernel",
     "propeller_force_kernel",
     "PropellerForce",
 ]
-
-WAKE_MODELS = ("mmg", "exponential")
-"""Wake models by their code in :attr:`PropellerParameters.kernel_data` (index 7): 0 ``"mmg"``, 1 ``"exponential"``."""
-
-
-@dataclass(frozen=True)
-class PropellerParameters:
-    """MMG propeller data (Y&Y 2015 notation).
-
-    Attributes:
-        diameter: D_P [m].
-        k0, k1, k2: open-water thrust polynomial ``K_T = k0 + k1 J + k2 J²``.
-        thrust_deduction: t_P.
-        wake_fraction: w_P0, the effective wake fraction in straight ahead motion.
-        x_P: effective longitudinal coordinate of the propeller over L_pp, for β_P (non-dimensional, aft < 0).
-        wake_model: ``"mmg"`` (C_1, C_2 of Y&Y 2015) or ``"exponential"`` (``w_P0 exp(−a β_P²)``).
-        C1, C2_plus, C2_minus: coefficients of the ``"mmg"`` wake model (C2_plus for β_P > 0).
-        exponential_coefficient: ``a`` of the ``"exponential"`` wake model (4 in Kijima et al. 1990).
-    """
-
-    diameter: float
-    k0: float
-    k1: float
-    k2: float
-    thrust_deduction: float
-    wake_fraction: float
-    x_P: float = -0.5
-    wake_model: str = "mmg"
-    C1: float = 2.0
-    C2_plus: float = 1.6
-    C2_minus: float = 1.1
-    exponential_coefficient: float = 4.0
-
-    def __post_init__(self) -> None:
-        if self.diameter <= 0:
-            raise ValueError(f"propeller diameter must be positive, found {self.diameter}")
-        if self.wake_model not in WAKE_MODELS:
-            raise ValueError(f"wake_model must be 'mmg' or 'exponential', found '{self.wake_model}'")
-        values = (self.diameter, self.k0, self.k1, self.k2, self.thrust_deduction, self.wake_fraction, self.x_P,
-                  WAKE_MODELS.index(self.wake_model), self.C1, self.C2_plus, self.C2_minus,
-                  self.exponential_coefficient)
-        object.__setattr__(self, "_kernel_data", tuple(float(value) for value in values))
-
-    @property
-    def kernel_data(self) -> tuple[float, ...]:
-        """The parameters as the kernels take them, a tuple of floats ``(D_P, k0, k1, k2, t_P, w_P0, x_P, wake model
-        code`` (index in :data:`WAKE_MODELS`) ``, C1, C2_plus, C2_minus, exponential_coefficient)``."""
-        return self._kernel_data
-
-    def wake(self, beta_p: float) -> float:
-        """Effective wake fraction w_P at the inflow angle ``beta_p`` with this parameter set's model."""
-        return _wake_of_inflow_angle(float(beta_p), self.kernel_data)
-
 
 @dataclass(frozen=True)
 class PropellerOperatingPoint:
@@ -143,34 +84,12 @@ def advance_ratio(u: float, wake: float, revolutions: float, diameter: float) ->
     return u * (1.0 - wake) / (revolutions * diameter)
 
 
-@numba.njit(cache=True)
-def wake_fraction_mmg(beta_p: float, w_p0: float, c1: float, c2_plus: float, c2_minus: float) -> float:
-    """Wake fraction in manoeuvring, Y&Y 2015: ``1 − w_P = (1 − w_P0)(1 + [1 − e^{−C1|β_P|}](C2 − 1))``.
-
-    ``C2 = c2_plus`` for ``β_P > 0`` and ``c2_minus`` otherwise (β_P in the MMG frame, radians).
-    """
-    c2 = c2_plus if beta_p > 0.0 else c2_minus
-    return 1.0 - (1.0 - w_p0) * (1.0 + (1.0 - math.exp(-c1 * abs(beta_p))) * (c2 - 1.0))
-
-
-@numba.njit(cache=True)
-def wake_fraction_exponential(beta_p: float, w_p0: float, coefficient: float = 4.0) -> float:
-    """Wake fraction ``w_P = w_P0 exp(−a β_P²)``, a = 4 (Kijima et al. 1990; Hirano 1980)."""
-    return w_p0 * math.exp(-coefficient * beta_p * beta_p)
-
-
-@numba.njit(cache=True)
-def _wake_of_inflow_angle(beta_p: float, p: tuple) -> float:
-    if p[7] == 0.0:
-        return wake_fraction_mmg(beta_p, p[5], p[8], p[9], p[10])
-    return wake_fraction_exponential(beta_p, p[5], p[11])
-
 
 @numba.njit(cache=True)
 def propeller_wake(beta: float, r_dash: float, propeller: tuple) -> float:
     """Effective wake fraction w_P at the MMG drift angle β and r' (``β_P = β − x'_P r'``); ``propeller`` is
     :attr:`PropellerParameters.kernel_data`."""
-    return _wake_of_inflow_angle(beta - propeller[6] * r_dash, propeller)
+    return wake_of_inflow_angle(beta - propeller[6] * r_dash, propeller)
 
 
 @numba.njit(cache=True)

@@ -34,26 +34,24 @@ RK4 loop of :func:`ship_sim_ros.analysis.manoeuvres.simulate_mmg_3dof` call thes
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numba
 import numpy as np
 
 from ..common.constants import RHO_SEAWATER
+from ..vessel.manoeuvring_data import DEFAULT_MAX_RUDDER_ANGLE, DEFAULT_MAX_RUDDER_RATE, RudderParameters
 from .hull_forces import (
     KINEMATICS_MIN_SPEED,
     MMGKinematics,
     lateral_force_heel,
     midship_to_g,
     mmg_kinematics_kernel,
+    planar_load,
     planar_mmg_to_body,
 )
 from .propeller import PropellerForce, propeller_wake, screw_thrust
 
 __all__ = [
-    "DEFAULT_MAX_RUDDER_ANGLE",
-    "DEFAULT_MAX_RUDDER_RATE",
-    "RudderParameters",
     "RudderActuator",
     "fujii_lift_gradient",
     "rudder_inflow",
@@ -65,70 +63,6 @@ __all__ = [
     "steering_gear_step",
     "RudderForce",
 ]
-
-DEFAULT_MAX_RUDDER_ANGLE = math.radians(35.0)
-"""Rudder angle limit [rad] (IMO MSC.137(76) turning test: maximum rudder angle 35°)."""
-
-DEFAULT_MAX_RUDDER_RATE = math.radians(2.32)
-"""Steering-gear rate [rad/s]: 2.32°/s full scale (SOLAS II-1/29: 35° to 30° the other side in 28 s; SIMMAN 2008)."""
-
-
-@dataclass(frozen=True)
-class RudderParameters:
-    """MMG rudder and hull-rudder interaction data (Y&Y 2015 notation).
-
-    Attributes:
-        area: movable rudder area A_R per rudder [m²].
-        span: rudder span H_R [m] (η = D_P/H_R).
-        x_R: longitudinal position of the rudder over L_pp, from midships (≈ −0.5).
-        lift_gradient: f_α [1/rad].
-        epsilon: ε = (1 − w_R)/(1 − w_P).
-        kappa: κ, the slipstream correction in u_R.
-        gamma_plus: γ_R for β_R > 0.
-        gamma_minus: γ_R for β_R < 0.
-        l_R: effective longitudinal coordinate ℓ'_R of the rudder for β_R (over L_pp).
-        t_R: steering resistance deduction.
-        a_H: rudder force increase factor (force induced on the hull).
-        x_H: longitudinal coordinate of that induced force over L_pp.
-        height: z of the rudder's centre of effort above G, body frame [m] (negative below G).
-        lateral_offsets: y of each rudder, body frame (port positive) [m]; two entries make twin rudders.
-    """
-
-    area: float
-    span: float
-    x_R: float
-    lift_gradient: float
-    epsilon: float
-    kappa: float
-    gamma_plus: float
-    gamma_minus: float
-    l_R: float
-    t_R: float
-    a_H: float
-    x_H: float
-    height: float = 0.0
-    lateral_offsets: tuple[float, ...] = (0.0,)
-
-    def __post_init__(self) -> None:
-        if self.area <= 0 or self.span <= 0:
-            raise ValueError(f"rudder area and span must be positive, found {self.area}, {self.span}")
-        if not self.lateral_offsets:
-            raise ValueError("at least one rudder is needed")
-        values = (self.area, self.span, self.x_R, self.lift_gradient, self.epsilon, self.kappa, self.gamma_plus,
-                  self.gamma_minus, self.l_R, self.t_R, self.a_H, self.x_H, self.height)
-        object.__setattr__(self, "_kernel_data", tuple(float(value) for value in values))
-        object.__setattr__(self, "_offsets_data", tuple(float(value) for value in self.lateral_offsets))
-
-    @property
-    def kernel_data(self) -> tuple[float, ...]:
-        """The parameters as the kernels take them, a tuple of floats ``(A_R, H_R, x_R, f_α, ε, κ, γ_R⁺, γ_R⁻, ℓ'_R,
-        t_R, a_H, x_H, height)`` (the field order)."""
-        return self._kernel_data
-
-    @property
-    def offsets_data(self) -> tuple[float, ...]:
-        """:attr:`lateral_offsets` as a tuple of floats."""
-        return self._offsets_data
 
 
 def fujii_lift_gradient(aspect_ratio: float) -> float:
@@ -358,12 +292,7 @@ class RudderForce:
     def force(self, state: np.ndarray, t: float) -> np.ndarray:
         x, y, k, n = rudder_force_kernel(float(state[6]), float(state[7]), float(state[11]), float(self.actuator.angle),
                                          *self.kernel_arguments())
-        out = np.zeros(6)
-        out[0] = x
-        out[1] = y
-        out[3] = k
-        out[5] = n
-        return out
+        return planar_load(x, y, k, n)
 
 
 _NO_PROPELLER = (1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)

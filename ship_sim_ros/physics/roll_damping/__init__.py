@@ -1,1 +1,2 @@
-"""Viscous roll damping: the Ikeda components, the simplified (Kawahara) regression and the force model."""
+"""Viscous roll damping: the Ikeda components (ikeda), the simplified Kawahara regression (kawahara) and the force
+model with its construction from a ship's specification (force)."""

@@ -49,7 +49,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..common.constants import GRAVITY
 from ..common.vector_math import cos_array, cos_of, expm1_of, vector_expm1
 
-__all__ = ["WaveField", "component_phase", "encounter_frequency", "wavenumber"]
+__all__ = ["WaveField", "component_phase", "encounter_frequency", "encounter_frequency_from_velocity", "wavenumber"]
 
 FloatArray = NDArray[np.float64]
 Precision = Literal["mixed", "double"]
@@ -235,6 +235,18 @@ def encounter_frequency(omega: ArrayLike, k: ArrayLike, speed: ArrayLike, relati
         w - np.asarray(k, dtype=np.float64) * np.asarray(speed, dtype=np.float64) * np.cos(relative_heading),
         dtype=np.float64,
     )
+
+
+def encounter_frequency_from_velocity(omega: float, k: float, velocity: ArrayLike, direction: float) -> float:
+    """Frequency of encounter ω_e = ω − k (V·e_β) [rad/s] of a ship moving at any horizontal velocity V.
+
+    ``velocity`` is V in the world frame (ENU) [m/s]: its first two components (x, y) are used, so a 3-vector
+    does too; ``direction`` is β, the wave's direction of travel in the world [rad], ``e_β = (cos β, sin β)``. For a
+    ship sailing at speed U along its heading ψ this is :func:`encounter_frequency` with μ = β − ψ (Journée &
+    Massie 2001); this form counts sway and drift as well. Scalars (one wave, one velocity).
+    """
+    along = velocity[0] * math.cos(direction) + velocity[1] * math.sin(direction)
+    return omega - k * along
 
 
 def _readonly(values: ArrayLike) -> FloatArray:

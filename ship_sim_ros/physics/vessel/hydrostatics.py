@@ -20,7 +20,7 @@ from scipy.optimize import brentq, least_squares
 
 from ..common.kinematics import rotation_matrix
 from ..geometry.hull import Hull, ParametricHullParameters, parametric_hull
-from ..hydrodynamics.froude_krylov import WetSurface, WettedSurfaceIntegrator
+from ..geometry.wetted_surface import WetSurface, WettedSurfaceIntegrator
 from .ship import Ship
 
 __all__ = [
@@ -101,11 +101,16 @@ def _wet_properties(wet: WetSurface) -> _WetProperties:
 class HydrostaticModel:
     """Quasi-static pressure integration for one ship: equilibrium and righting levers in calm water, or on a
     frozen incident wave (``waves`` at time ``t``, ship at the world origin with heading 0) for the
-    stability-on-a-wave checks of parametric roll and pure loss of stability."""
+    stability-on-a-wave checks of parametric roll and pure loss of stability.
 
-    def __init__(self, ship: Ship, waves=None, t: float = 0.0) -> None:
+    ``integrator`` is the pressure integrator of the ship's body mesh (:meth:`Ship.body_mesh`), when the caller
+    has built it already (the model assembly shares one with the Froude-Krylov force); by default it is built here.
+    """
+
+    def __init__(self, ship: Ship, waves=None, t: float = 0.0, *,
+                 integrator: WettedSurfaceIntegrator | None = None) -> None:
         self.ship = ship
-        self.integrator = WettedSurfaceIntegrator(ship.body_mesh())
+        self.integrator = WettedSurfaceIntegrator(ship.body_mesh()) if integrator is None else integrator
         self.weight = ship.mass.mass * ship.gravity
         self._rho_g = ship.rho * ship.gravity
         self.waves = waves

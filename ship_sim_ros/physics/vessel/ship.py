@@ -1,22 +1,28 @@
-"""The ship: hull, mass properties, appendages and water density.
+"""The ship: hull, mass properties, appendages, water density, roll-damping choice and manoeuvring data.
 
-This is the physics-side description; ``ship_sim_ros.io.config.load_ship`` builds it from a validated YAML file.
+This is the physics-side description; ``ship_sim_ros.io.ship_file.load_ship`` builds it from a validated YAML file.
 Positions are in the hull frame (x from the aft perpendicular, z from the keel; docs/conventions.md).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..common.constants import GRAVITY
 from ..geometry.hull import Hull, TriangleMesh
-from ..manoeuvring.hull_forces import MMGHullCoefficients
-from ..manoeuvring.propeller import PropellerParameters
-from ..manoeuvring.rudder import DEFAULT_MAX_RUDDER_ANGLE, DEFAULT_MAX_RUDDER_RATE, RudderParameters
+from .manoeuvring_data import (
+    DEFAULT_MAX_RUDDER_ANGLE,
+    DEFAULT_MAX_RUDDER_RATE,
+    MMGHullCoefficients,
+    PropellerParameters,
+    RudderParameters,
+)
 
-__all__ = ["MassProperties", "Rudder", "Propeller", "BilgeKeel", "ManoeuvringParameters", "Ship"]
+__all__ = ["MassProperties", "Rudder", "Propeller", "BilgeKeel", "ROLL_DAMPING_MODES", "RollDampingSpecification",
+           "ManoeuvringParameters", "Ship"]
 
 
 @dataclass(frozen=True)
@@ -77,6 +83,48 @@ class BilgeKeel:
     x_start: float
 
 
+ROLL_DAMPING_MODES = ("ikeda_equivalent", "ikeda_quadratic", "coefficients", "critical_fraction")
+"""The viscous roll-damping models a ship may choose (:class:`RollDampingSpecification`)."""
+
+
+@dataclass(frozen=True)
+class RollDampingSpecification:
+    """Which viscous roll damping acts on the ship in the time domain, and its data.
+
+    ``ship_sim_ros.physics.roll_damping.force.roll_damping_from_specification`` turns it into the force model.
+
+    Modes (:data:`ROLL_DAMPING_MODES`):
+        ``"ikeda_equivalent"``: Ikeda's components (Ikeda, Himeno & Tanaka 1978) at the run's speed and the roll
+            natural frequency, as an amplitude-dependent equivalent linear damping ``K = −B_eq(φ_a) p``;
+        ``"ikeda_quadratic"``: the same curve fitted as ``K = −(B1 p + B2 p|p|)`` over ``amplitude_range``;
+        ``"coefficients"``: ``K = −(B1 p + B2 p|p|)`` with the given ``b1``, ``b2`` (from a decay test, say);
+        ``"critical_fraction"``: ``B44 = 2 ζ sqrt(C44 (I44 + A44))`` with ``ζ = fraction``, linear.
+
+    Attributes:
+        mode: one of :data:`ROLL_DAMPING_MODES`.
+        amplitude_range: (low, high) roll amplitudes of the quadratic fit [rad] (``"ikeda_quadratic"``).
+        b1: linear coefficient B1 [N m s/rad] (``"coefficients"``).
+        b2: quadratic coefficient B2 [N m s²/rad²] (``"coefficients"``).
+        fraction: ζ, the fraction of critical damping (``"critical_fraction"``).
+    """
+
+    mode: str
+    amplitude_range: tuple[float, float] = (math.radians(2.0), math.radians(25.0))
+    b1: float = 0.0
+    b2: float = 0.0
+    fraction: float = 0.1
+
+    def __post_init__(self) -> None:
+        if self.mode not in ROLL_DAMPING_MODES:
+            raise ValueError(f"roll damping mode must be one of {', '.join(ROLL_DAMPING_MODES)}, found {self.mode!r}")
+        low, high = self.amplitude_range
+        if not 0.0 < low < high < 0.5 * math.pi:
+            raise ValueError(f"roll damping amplitude range must satisfy 0 < low < high < pi/2, found {low}, {high}")
+        if not (self.b1 >= 0.0 and self.b2 >= 0.0 and 0.0 <= self.fraction <= 1.0):
+            raise ValueError(f"roll damping needs b1, b2 >= 0 and 0 <= fraction <= 1, found {self.b1}, {self.b2}, "
+                             f"{self.fraction}")
+
+
 @dataclass(frozen=True)
 class ManoeuvringParameters:
     """The MMG manoeuvring model of a ship (Yasukawa & Yoshimura 2015), as the ship file gives it.
@@ -121,8 +169,8 @@ class Ship:
     bilge_keels: tuple[BilgeKeel, ...] = ()
     reference: dict[str, float] = field(default_factory=dict)
     gravity: float = GRAVITY
-    roll_damping: dict | None = None
-    """Viscous roll damping settings (``ship_file`` validates them; ``physics.dynamics.assembly`` builds the force)."""
+    roll_damping: RollDampingSpecification | None = None
+    """The viscous roll damping of the time domain (``None``: none; ``physics.roll_damping.force`` builds it)."""
     manoeuvring: ManoeuvringParameters | None = None
     """The MMG hull, propeller and rudder model (``None``: the ship has none, so only the 3dof model runs)."""
 
