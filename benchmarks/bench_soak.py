@@ -5,7 +5,7 @@ components) with the ``5dof`` model and the autopilot, at the scenario's step (0
 sea), and samples the resident memory of the process (``VmRSS``) and the largest roll, pitch and heading error in
 every tenth of the run.
 
-Target (issue Step 8): the resident memory at the end within 5 % of that after the first tenth (the convolution
+Target: the resident memory at the end within 5 % of that after the first tenth (the convolution
 history has a fixed length: nothing grows with the run), and the state bounded (the run completes, roll and pitch
 stay what a three-hour record shows).
 

@@ -1,4 +1,4 @@
-"""Runtime parameter checks and the simulator's pacing, without ROS (node_support.check_changes, nodes.pacing).
+"""Runtime parameter checks without ROS (node_support.check_changes); the pacing is in test_runtime_pacing.py.
 
 What ``ros2 param set`` gets from the simulator and the autopilot is decided here: which parameters may change
 while a node runs, and the one-line reason for a refused value. The DDS tests (test_nodes_simulator.py,
@@ -13,7 +13,6 @@ import pytest
 
 from ship_sim_ros.nodes import autopilot, simulator
 from ship_sim_ros.nodes.node_support import Param, ParameterError, check_changes
-from ship_sim_ros.runtime.pacing import Schedule, pace_factor
 
 SIMULATOR_DYNAMIC = {"mode", "real_time_factor"}
 AUTOPILOT_DYNAMIC = {"c1", "c2_s", "ci_per_s", "max_rudder_deg", "integral_limit_deg", "heading_setpoint_deg"}
@@ -88,38 +87,6 @@ def test_start_up_checks_take_the_maximum_too():
     with pytest.raises(ParameterError, match="got 10.5"):
         param.coerce(10.5)
     assert Param("x", "float", 0.0, "", maximum=5.0).expectation() == "a number <= 5"
-
-
-def test_pace_factors_of_the_modes():
-    assert pace_factor("realtime", 7.0) == 1.0
-    assert pace_factor("rtf", 7.0) == 7.0
-    assert math.isinf(pace_factor("fast", 7.0))
-    with pytest.raises(ValueError, match="mode"):
-        pace_factor("warp", 1.0)
-    with pytest.raises(ValueError, match="real_time_factor"):
-        pace_factor("rtf", 0.0)
-
-
-def test_schedule_deadlines_follow_a_new_pace_from_the_change_on():
-    schedule = Schedule(2.0, wall_now=100.0, sim_now=0.0)
-    assert schedule.paced
-    assert schedule.deadline(10.0) == pytest.approx(105.0)  # 10 s of sim time at 2x: 5 wall seconds
-    assert schedule.step_wall(0.02) == pytest.approx(0.01)
-    # At wall time 103 (sim t = 6 s) the factor becomes 0.5: t = 8 s is due 4 wall seconds later, not at 104.
-    schedule.change(0.5, wall_now=103.0, sim_now=6.0)
-    assert schedule.deadline(6.0) == pytest.approx(103.0)
-    assert schedule.deadline(8.0) == pytest.approx(107.0)
-    assert schedule.restarts == 1
-    schedule.change(math.inf, wall_now=107.0, sim_now=8.0)  # fast: everything is due now
-    assert not schedule.paced and schedule.deadline(1e6) == -math.inf and schedule.step_wall(0.02) == 0.0
-
-
-def test_schedule_restart_after_a_pause_has_no_catch_up():
-    """Resumed after 60 wall seconds of pause, the next step is due one step later, not 60 s in the past."""
-    schedule = Schedule(1.0, wall_now=0.0, sim_now=0.0)
-    assert schedule.deadline(5.0) == pytest.approx(5.0)
-    schedule.restart(wall_now=65.0, sim_now=5.0)
-    assert schedule.deadline(5.02) == pytest.approx(65.02)
 
 
 @pytest.mark.parametrize("module", ["recorder", "player", "foxglove_bridge"])

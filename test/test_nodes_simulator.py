@@ -18,8 +18,9 @@ from ros_harness import DATA, ROOT, NodeProcess, Probe, ros_arguments, ros_envir
 from ros_test_support import reserve_domain_id
 
 from ship_sim_ros.io.scenario import build_simulation, load_scenario, wave_field
-from ship_sim_ros.nodes.simulator import PARAMETERS, Lockstep, quaternion_from_euler, wrap_heading
+from ship_sim_ros.nodes.simulator import PARAMETERS
 from ship_sim_ros.physics.common.constants import GRAVITY
+from ship_sim_ros.physics.common.kinematics import quaternion_from_euler, wrap_heading
 from ship_sim_ros.physics.sea.waves import wavenumber
 
 pytest.importorskip("rclpy")
@@ -55,21 +56,6 @@ def test_quaternion_and_heading_helpers():
     assert quaternion_from_euler(0.0, 0.0, math.pi / 2) == pytest.approx((0, 0, math.sqrt(0.5), math.sqrt(0.5)))
     assert wrap_heading(0.1234) == 0.1234
     assert wrap_heading(math.pi + 0.1) == pytest.approx(-math.pi + 0.1)
-
-
-def test_lockstep_matching_rules():
-    """Which received command is the command for the state just published (README, "Lockstep")."""
-    lockstep = Lockstep()
-    assert not lockstep.offer_plain(0.1, received_wall_ns=5)  # no state is waiting: dropped
-    lockstep.open(stamp_ns=40_000_000, published_wall_ns=1_000)
-    assert not lockstep.offer_plain(0.1, received_wall_ns=999)  # received before the state was published
-    assert not lockstep.offer_stamped(0.2, stamp_ns=20_000_000)  # a late answer to the previous state
-    assert lockstep.offer_stamped(0.3, stamp_ns=40_000_000) and lockstep.command == 0.3
-    assert not lockstep.offer_plain(0.4, received_wall_ns=2_000)  # the period has its command already
-    lockstep.close()
-    lockstep.open(stamp_ns=60_000_000, published_wall_ns=3_000)
-    assert lockstep.offer_plain(0.5, received_wall_ns=3_001) and lockstep.command == 0.5
-    assert lockstep.dropped == 4
 
 
 def test_state_topics_in_a_namespace(probe_factory, tmp_path):
@@ -506,32 +492,3 @@ def test_rejects_a_wait_entry_that_is_no_ros_name(tmp_path, entry):
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("simulator: error: parameter 'wait_for_subscribers'"), lines
     assert repr(entry) in lines[0]
-
-
-def test_a_poll_that_takes_a_command_does_not_wait_for_another():
-    """The lockstep command for a state often arrives while the simulator still publishes that state; a poll that
-    took it must return at once, not wait on until the executor's next turn (the demo's loop ran at 6.9x instead of
-    14x real time). A poll that took nothing waits, at most ``timeout``, for one."""
-    from ship_sim_ros.nodes.node_support import ServiceSlot
-    from ship_sim_ros.nodes.simulator import _Loop
-
-    class Commands:
-        def __init__(self, waiting: int) -> None:
-            self.waiting, self.waits = waiting, []
-
-        def take(self) -> int:
-            taken, self.waiting = self.waiting, 0
-            return taken
-
-        def wait(self, timeout: float) -> bool:
-            self.waits.append(timeout)
-            return False
-
-    loop = _Loop.__new__(_Loop)
-    loop.service = ServiceSlot(3600.0)
-    loop.service.take()  # the executor's turn is an hour away: it plays no part
-    for waiting, expected_waits in ((1, 0), (0, 1)):
-        loop.commands = Commands(waiting)
-        loop.poll(0.5)
-        assert len(loop.commands.waits) == expected_waits
-    assert loop.commands.waits[0] == pytest.approx(0.5)

@@ -34,7 +34,10 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from ..io.scenario import Scenario
 
 __all__ = ["DemoError", "DemoSummary", "build_parser", "main", "run_demo", "summarize_log", "write_plot"]
 
@@ -279,18 +282,12 @@ class _ClockMonitor:
         self.context.try_shutdown()
 
 
-def _ship_file_of(scenario_path: Path) -> Path | None:
-    """The ship file a scenario names (for the recorder's hull marker), or None."""
-    import yaml
+def _ship_file_of(scenario: Scenario) -> Path:
+    """The ship file a (validated) scenario names, as :func:`ship_sim_ros.io.scenario.load_scenario` resolved it
+    (for the recorder's hull marker)."""
+    from ..io.config import load_yaml, resolve_config_path
 
-    from ..io.config import resolve_config_path
-
-    try:
-        value = yaml.safe_load(Path(scenario_path).read_text())["ship"]
-    except (OSError, yaml.YAMLError, KeyError, TypeError):
-        return None
-    path = resolve_config_path(str(value), Path(scenario_path))
-    return path.resolve() if path.is_file() else None
+    return resolve_config_path(load_yaml(scenario.source).string("ship"), scenario.source).resolve()
 
 
 def _reserve_domain_id() -> tuple[int, Any]:
@@ -351,9 +348,7 @@ def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id:
         # publishes once the recorder has subscribed. It leaves out the live view's markers (large and redrawn).
         recorder_args = [*common, "--params-file", str(config / "recorder.yaml"), "-p", f"output:={bag}",
                          "-p", "log_time:=header", "-p", "exclude_topics:=[visual/hull, visual/waves]"]
-        ship_file = _ship_file_of(scenario_path)
-        if ship_file is not None:
-            recorder_args += ["-p", f"hull.ship_file:={ship_file}"]
+        recorder_args += ["-p", f"hull.ship_file:={_ship_file_of(loaded)}"]
         nodes.start("recorder", recorder_args)
         control = loaded.control  # the scenario's autopilot gains and set-point (defaults: the thesis's)
         autopilot_args = [*common, "--params-file", str(config / "autopilot.yaml"), "-p", "respond_to_state:=true",

@@ -30,23 +30,21 @@ the accumulated ∫e.
 from __future__ import annotations
 
 import math
-import sys
 from typing import Any
 
 from ..physics.control.autopilot import HeadingAutopilot
+from ..runtime.pacing import ServiceSlot
 from .node_support import (
+    NodeRun,
     Param,
     ParameterError,
-    ServiceSlot,
-    ShutdownSignals,
     SubscriptionWaiter,
     declare_parameters,
     freeze_startup_garbage,
-    run_main,
+    run_node,
     warn_unknown_parameters,
     watch_parameters,
 )
-from .process_exit import exit_now
 
 __all__ = ["PARAMETERS", "SETPOINT_PARAMETER", "AutopilotNode", "main"]
 
@@ -223,47 +221,37 @@ def _read_setpoint(node: Any) -> float | None:
                              f"(or leave it unset to hold the first heading), got {value!r}") from None
 
 
-def _body(args: list[str]) -> int:
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
+def _setup(run: NodeRun) -> tuple[AutopilotNode, dict[str, Any]]:
+    values = declare_parameters(run.node, PARAMETERS, runtime_changes=True)
+    setpoint = _read_setpoint(run.node)
+    warn_unknown_parameters(run.node, (*PARAMETERS, SETPOINT_PARAMETER))
+    return AutopilotNode(run.node, values, setpoint), values
 
-    signals = ShutdownSignals()
-    node = rclpy.create_node(PROGRAM)
-    try:
-        try:
-            values = declare_parameters(node, PARAMETERS, runtime_changes=True)
-            setpoint = _read_setpoint(node)
-            warn_unknown_parameters(node, (*PARAMETERS, SETPOINT_PARAMETER))
-            pilot = AutopilotNode(node, values, setpoint)
-        except (ParameterError, ValueError) as error:
-            exit_now(PROGRAM, error)
-        how = "answering each state" if pilot.respond_to_state else f"at {values['rate_hz']:g} Hz"
-        node.get_logger().info(f"c1 {values['c1']:g}, c2 {values['c2_s']:g} s, ci {values['ci_per_s']:g} /s, {how}")
-        executor = SingleThreadedExecutor()
-        executor.add_node(node)
-        freeze_startup_garbage()
-        if pilot.respond_to_state:  # answer each state as soon as it is here: no executor turn per message
-            waiter = SubscriptionWaiter(node.context, pilot.subscriptions)
-            slot = ServiceSlot(SERVICE_INTERVAL_S)
-            while not signals.requested:
-                if slot.due():
-                    executor.spin_once(timeout_sec=0.0)
+
+def _spin(run: NodeRun, prepared: tuple[AutopilotNode, dict[str, Any]]) -> int:
+    pilot, values = prepared
+    how = "answering each state" if pilot.respond_to_state else f"at {values['rate_hz']:g} Hz"
+    run.node.get_logger().info(f"c1 {values['c1']:g}, c2 {values['c2_s']:g} s, ci {values['ci_per_s']:g} /s, {how}")
+    executor = run.executor
+    freeze_startup_garbage()
+    if pilot.respond_to_state:  # answer each state as soon as it is here: no executor turn per message
+        waiter = SubscriptionWaiter(run.node.context, pilot.subscriptions)
+        slot = ServiceSlot(SERVICE_INTERVAL_S)
+        while not run.signals.requested:
+            if slot.due():
+                executor.spin_once(timeout_sec=0.0)
+            waiter.take()
+            if waiter.wait(min(0.05, slot.left())):
                 waiter.take()
-                if waiter.wait(min(0.05, slot.left())):
-                    waiter.take()
-        while not signals.requested:
-            executor.spin_once(timeout_sec=0.05)
-        node.get_logger().info(f"stopped after {pilot.commands_sent} commands")
-        return 0
-    finally:
-        signals.restore()
-        node.destroy_node()
+    run.spin_until_stopped()
+    run.node.get_logger().info(f"stopped after {pilot.commands_sent} commands")
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
     """Console script ``autopilot``; returns the exit status (0, or 2 for bad parameters)."""
-    return run_main(PROGRAM, _body, argv)
+    return run_node(PROGRAM, argv, _setup, _spin)
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    raise SystemExit(main())

@@ -28,8 +28,7 @@ import sys
 import time
 from typing import Any
 
-from .node_support import Param, ShutdownSignals, declare_parameters, run_main, warn_unknown_parameters
-from .process_exit import exit_now
+from .node_support import NodeRun, Param, declare_parameters, run_node, warn_unknown_parameters
 
 __all__ = ["DEFAULT_TOPICS", "PARAMETERS", "TOPIC_TYPES", "Bridge", "main"]
 
@@ -136,51 +135,39 @@ class Bridge:
         self.counts[TF_TOPIC] = self.counts.get(TF_TOPIC, 0) + 1
 
 
-def _body(args: list[str]) -> int:
-    import foxglove
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
+def _setup(run: NodeRun) -> dict[str, Any]:
+    values = declare_parameters(run.node, PARAMETERS)
+    warn_unknown_parameters(run.node, PARAMETERS)
+    return values
 
-    signals = ShutdownSignals()
-    node = rclpy.create_node(PROGRAM)
+
+def _spin(run: NodeRun, values: dict[str, Any]) -> int:
+    import foxglove
+
+    context = foxglove.Context()
+    bridge = Bridge(run.node, values["topics"], context)
     try:
-        try:
-            values = declare_parameters(node, PARAMETERS)
-            warn_unknown_parameters(node, PARAMETERS)
-        except Exception as error:  # noqa: BLE001 - ParameterError: one line, status 2
-            exit_now(PROGRAM, error)
-        context = foxglove.Context()
-        bridge = Bridge(node, values["topics"], context)
-        try:
-            server = foxglove.start_server(name=f"ship_sim_ros {node.get_namespace()}", host=values["host"],
-                                           port=values["port"], context=context)
-        except Exception as error:  # noqa: BLE001 - a port in use: one line, status 1
-            print(f"{PROGRAM}: error: cannot listen on {values['host']}:{values['port']}: {error}", file=sys.stderr,
-                  flush=True)
-            return 1
-        print(f"{PROGRAM}: serving {len(bridge.channels) + 1} channels on ws://{values['host']}:{server.port}",
+        server = foxglove.start_server(name=f"ship_sim_ros {run.node.get_namespace()}", host=values["host"],
+                                       port=values["port"], context=context)
+    except Exception as error:  # noqa: BLE001 - a port in use: one line, status 1
+        print(f"{PROGRAM}: error: cannot listen on {values['host']}:{values['port']}: {error}", file=sys.stderr,
               flush=True)
-        executor = SingleThreadedExecutor()
-        executor.add_node(node)
-        started = time.monotonic()
-        try:
-            while not signals.requested:
-                executor.spin_once(timeout_sec=0.05)
-        finally:
-            server.stop()
-        elapsed = max(time.monotonic() - started, 1e-9)
-        rates = ", ".join(f"{topic} {count} ({count / elapsed:.1f}/s)"
-                          for topic, count in sorted(bridge.counts.items()))
-        node.get_logger().info(f"forwarded in {elapsed:.1f} s: {rates or 'nothing'}")
-        return 0
+        return 1
+    print(f"{PROGRAM}: serving {len(bridge.channels) + 1} channels on ws://{values['host']}:{server.port}", flush=True)
+    started = time.monotonic()
+    try:
+        run.spin_until_stopped()
     finally:
-        signals.restore()
-        node.destroy_node()
+        server.stop()
+    elapsed = max(time.monotonic() - started, 1e-9)
+    rates = ", ".join(f"{topic} {count} ({count / elapsed:.1f}/s)" for topic, count in sorted(bridge.counts.items()))
+    run.node.get_logger().info(f"forwarded in {elapsed:.1f} s: {rates or 'nothing'}")
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
     """Console script ``foxglove_bridge``; returns the exit status (0; 1 port unavailable; 2 bad parameters)."""
-    return run_main(PROGRAM, _body, argv)
+    return run_node(PROGRAM, argv, _setup, _spin)
 
 
 if __name__ == "__main__":

@@ -3,8 +3,11 @@
 - :func:`declare_parameters` declares each parameter of a :class:`Param` table (types are checked here, not by
   rclpy, so that ``1`` is accepted for a float) and returns the values; a wrong type or range raises
   :class:`ParameterError` with a one-line message naming the parameter, the expectation and the value.
-- :func:`run_main` runs a node's body: ROS argument errors (a missing params file, a bad ``-p``) and
-  :class:`ParameterError` print ``<program>: error: ...`` on stderr and exit with status 2, without a traceback.
+- :func:`run_node` is every node's ``main``: it creates the node, runs its set-up and then its loop (a
+  :class:`NodeRun` holds the node, the arguments, the signals and an executor). ROS argument errors (a missing
+  params file, a bad ``-p``) and a ``ValueError`` (:class:`ParameterError`) of the set-up print
+  ``<program>: error: ...`` on stderr and exit with status 2, without a traceback (:func:`run_main`; the set-up's
+  through :func:`.process_exit.exit_now`, without the middleware's teardown).
 - :class:`ShutdownSignals` turns SIGINT and SIGTERM into a flag the node's spin loop polls, so the node can
   finish its work (the recorder closes its MCAP file) before exiting with status 0.
 - Runtime changes (``ros2 param set``): a :class:`Param` with ``dynamic=True`` may change while the node runs;
@@ -16,10 +19,10 @@
 - Hot loops (the simulator's lockstep and pacing, the autopilot's answers): :class:`SubscriptionWaiter` waits on
   a few subscriptions directly (one rcl wait set, built once) and hands their messages to their callbacks, where
   the executor's ``spin_once`` rebuilds a wait set of every entity of the node (services, parameter services,
-  each publisher's QoS events) at each call, about half a millisecond of Python. :class:`ServiceSlot` tells when
-  the executor is due again for the rest (services, parameters), and :func:`freeze_startup_garbage` moves the
-  objects of the imports and the model build out of the garbage collector's sight, so that no full collection
-  walks them in the loop (pauses of tens of milliseconds).
+  each publisher's QoS events) at each call, about half a millisecond of Python.
+  :class:`ship_sim_ros.runtime.pacing.ServiceSlot` tells when the executor is due again for the rest (services,
+  parameters), and :func:`freeze_startup_garbage` moves the objects of the imports and the model build out of the
+  garbage collector's sight, so that no full collection walks them in the loop (pauses of tens of milliseconds).
 """
 
 from __future__ import annotations
@@ -34,11 +37,15 @@ from collections.abc import Callable, Sequence
 from contextlib import ExitStack
 from dataclasses import dataclass
 from types import FrameType
-from typing import Any
+from typing import Any, TypeVar
 
-__all__ = ["Param", "ParameterError", "ServiceSlot", "ShutdownSignals", "SubscriptionWaiter", "check_changes",
-           "declare_parameters", "freeze_startup_garbage", "run_main", "warn_unknown_parameters",
+from .process_exit import exit_now
+
+__all__ = ["Param", "ParameterError", "ShutdownSignals", "SubscriptionWaiter", "check_changes",
+           "declare_parameters", "freeze_startup_garbage", "NodeRun", "run_main", "run_node", "warn_unknown_parameters",
            "watch_parameters"]
+
+Prepared = TypeVar("Prepared")
 
 # Parameters rclpy declares on every node.
 BUILTIN_PARAMETERS = frozenset({"use_sim_time", "start_type_description_service"})
@@ -274,35 +281,6 @@ class SubscriptionWaiter:
             return [sub for sub in self.subscriptions if sub.handle.pointer in ready]
 
 
-class ServiceSlot:
-    """When a hot loop should hand the executor a turn (services, parameters): every ``interval_s`` of wall time."""
-
-    def __init__(self, interval_s: float, clock: Callable[[], float] = time.monotonic) -> None:
-        self.interval = interval_s
-        self.clock = clock
-        self.next = clock()
-
-    def due(self) -> bool:
-        """True (and the next turn scheduled) when a turn is due."""
-        now = self.clock()
-        if now < self.next:
-            return False
-        self.next = now + self.interval
-        return True
-
-    def left(self) -> float:
-        """Wall time until the next turn [s] (0 when due)."""
-        return max(0.0, self.next - self.clock())
-
-    def overdue(self) -> float:
-        """How long the next turn has been due [s] (negative: due in that much)."""
-        return self.clock() - self.next
-
-    def take(self) -> None:
-        """A turn taken now: the next one an interval from now."""
-        self.next = self.clock() + self.interval
-
-
 def freeze_startup_garbage() -> None:
     """Collect once, then keep every object alive now (imports, the model) out of later collections."""
     gc.collect()
@@ -342,3 +320,59 @@ def run_main(program: str, body: Callable[[list[str]], int], argv: Sequence[str]
     finally:
         if rclpy.ok():
             rclpy.shutdown()
+
+
+class NodeRun:
+    """One node process: the rclpy node, its command-line arguments (without the ROS arguments), the shutdown
+    signals, and (created on first use) a single-threaded executor with the node."""
+
+    def __init__(self, node: Any, args: list[str], signals: ShutdownSignals) -> None:
+        self.node = node
+        self.args = args
+        self.signals = signals
+        self._executor: Any = None
+
+    @property
+    def executor(self) -> Any:
+        """A SingleThreadedExecutor that spins the node."""
+        if self._executor is None:
+            from rclpy.executors import SingleThreadedExecutor
+
+            self._executor = SingleThreadedExecutor()
+            self._executor.add_node(self.node)
+        return self._executor
+
+    def spin_until_stopped(self, slice_s: float = 0.05) -> None:
+        """Take callbacks until SIGINT or SIGTERM (looked at every ``slice_s``)."""
+        while not self.signals.requested:
+            self.executor.spin_once(timeout_sec=slice_s)
+
+
+def run_node(program: str, argv: Sequence[str] | None, setup: Callable[[NodeRun], Prepared],
+             spin: Callable[[NodeRun, Prepared], int]) -> int:
+    """A node's console script: ``setup(run)`` reads the parameters and builds the node's parts, ``spin(run,
+    prepared)`` runs it until a signal; returns ``spin``'s exit status.
+
+    A ``ValueError`` (:class:`ParameterError`, a model's own check) from ``setup`` prints one line and exits at once
+    with status 2 (:func:`.process_exit.exit_now`: nothing has been published, and the middleware's teardown right
+    after the node's creation can crash); a :class:`ParameterError` from ``spin`` returns 2 (:func:`run_main`). The
+    signal handlers are restored and the node destroyed on the way out.
+    """
+
+    def body(args: list[str]) -> int:
+        import rclpy
+
+        signals = ShutdownSignals()
+        node = rclpy.create_node(program)
+        try:
+            run = NodeRun(node, args, signals)
+            try:
+                prepared = setup(run)
+            except ValueError as error:
+                exit_now(program, error)
+            return spin(run, prepared)
+        finally:
+            signals.restore()
+            node.destroy_node()
+
+    return run_main(program, body, argv)

@@ -47,7 +47,15 @@ from typing import Any
 from ..recording.cdr import CdrWriter
 from ..recording.qos import adapt_offer_to_recorded_offers, parse_offered_qos
 from ..recording.reader import ChannelInfo, LogError, LoggedMessage, iter_messages, read_channels
-from .node_support import Param, ParameterError, ShutdownSignals, declare_parameters, run_main, warn_unknown_parameters
+from .node_support import (
+    NodeRun,
+    Param,
+    ParameterError,
+    ShutdownSignals,
+    declare_parameters,
+    run_node,
+    warn_unknown_parameters,
+)
 from .recorder import import_message_type
 
 __all__ = ["PARAMETERS", "PlaybackStatistics", "main", "wait_until_ns"]
@@ -316,41 +324,37 @@ class Player:
                 self.log.warning(f"{topic}: not every subscriber acknowledged every message")
 
 
-def _run(args: list[str]) -> int:
-    from rclpy.node import Node
-
+def _setup(run: NodeRun) -> Player:
+    args = run.args
     if len(args) > 1:
         raise ParameterError(f"unexpected arguments {' '.join(args[1:])!r} (parameters go after --ros-args)")
-    signals = ShutdownSignals()
-    node = Node(PROGRAM)
+    settings = declare_parameters(run.node, PARAMETERS)
+    warn_unknown_parameters(run.node, PARAMETERS)
+    input_text = args[0] if args else settings["input"]
+    if not input_text:
+        raise ParameterError("parameter 'input': no log given (-p input:=FILE_OR_BAG, or the only argument)")
+    input_path = Path(input_text).expanduser()
+    if not input_path.exists():
+        raise ParameterError(f"parameter 'input': no such file or folder {input_text!r}")
+    sys.setswitchinterval(0.0002)  # hand the GIL back from the reading thread within 0.2 ms
+    return Player(run.node, settings, input_path, run.signals)
+
+
+def _spin(run: NodeRun, player: Player) -> int:
     try:
-        settings = declare_parameters(node, PARAMETERS)
-        warn_unknown_parameters(node, PARAMETERS)
-        input_text = args[0] if args else settings["input"]
-        if not input_text:
-            raise ParameterError("parameter 'input': no log given (-p input:=FILE_OR_BAG, or the only argument)")
-        input_path = Path(input_text).expanduser()
-        if not input_path.exists():
-            raise ParameterError(f"parameter 'input': no such file or folder {input_text!r}")
-        sys.setswitchinterval(0.0002)  # hand the GIL back from the reading thread within 0.2 ms
-        player = Player(node, settings, input_path, signals)
-        try:
-            player.play()
-        except LogError as error:
-            print(f"{PROGRAM}: error: {error}", file=sys.stderr)
-            print(player.statistics.report(), flush=True)
-            return 1
+        player.play()
+    except LogError as error:
+        print(f"{PROGRAM}: error: {error}", file=sys.stderr)
         print(player.statistics.report(), flush=True)
-        return 0
-    finally:
-        signals.restore()
-        node.destroy_node()
+        return 1
+    print(player.statistics.report(), flush=True)
+    return 0
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Console-script entry point: ``player [LOG] [--ros-args ...]``; returns the exit status."""
-    return run_main(PROGRAM, _run, argv)
+    return run_node(PROGRAM, argv, _setup, _spin)
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    raise SystemExit(main())

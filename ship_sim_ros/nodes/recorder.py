@@ -49,7 +49,6 @@ from __future__ import annotations
 import bisect
 import importlib
 import struct
-import sys
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -58,6 +57,7 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
+from ..io.config import resolve_config_path
 from ..recording.cdr import CdrReader
 from ..recording.qos import OfferedQos, format_offered_qos
 from ..recording.schemas import MessageDefinitionNotFound, has_header, message_definition
@@ -72,14 +72,14 @@ from ..recording.visuals import (
     tf_message,
 )
 from ..recording.writer import BagStatistics, McapBagWriter, TopicInfo
+from ..runtime.pacing import ServiceSlot
 from .node_support import (
+    NodeRun,
     Param,
     ParameterError,
-    ServiceSlot,
-    ShutdownSignals,
     SubscriptionWaiter,
     declare_parameters,
-    run_main,
+    run_node,
     warn_unknown_parameters,
 )
 
@@ -147,20 +147,11 @@ class Subscribed:
 
 
 def _resolve_ship_file(value: str) -> Path:
-    path = Path(value).expanduser()
-    candidates = [path] if path.is_absolute() else [path, Path(__file__).resolve().parents[2] / "config" / path]
-    if not path.is_absolute():
-        try:
-            from ament_index_python.packages import get_package_share_directory
-
-            candidates.append(Path(get_package_share_directory("ship_sim_ros")) / "config" / path)
-        except (ImportError, LookupError, ValueError, OSError):  # OSError: AMENT_PREFIX_PATH unset
-            pass
-        candidates.append(Path(sys.prefix) / "share" / "ship_sim_ros" / "config" / path)
-    for candidate in candidates:
-        if candidate.is_file():
-            return candidate
-    raise ParameterError(f"parameter 'hull.ship_file': no such file {value!r}")
+    """The ship file of ``hull.ship_file`` (:func:`ship_sim_ros.io.config.resolve_config_path`)."""
+    path = resolve_config_path(value)
+    if not path.is_file():
+        raise ParameterError(f"parameter 'hull.ship_file': no such file {value!r}")
+    return path
 
 
 def hull_outline_from(settings: dict[str, Any]) -> HullOutline:
@@ -502,63 +493,57 @@ def format_statistics(statistics: BagStatistics, types: dict[str, str], elapsed_
     return "\n".join(lines)
 
 
-def _run(args: list[str]) -> int:
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
-    from rclpy.node import Node
+def _setup(run: NodeRun) -> Recorder:
+    if run.args:
+        raise ParameterError(f"unexpected arguments {' '.join(run.args)!r} (parameters go after --ros-args)")
+    settings = declare_parameters(run.node, PARAMETERS)
+    warn_unknown_parameters(run.node, PARAMETERS)
+    return Recorder(run.node, settings)
 
-    if args:
-        raise ParameterError(f"unexpected arguments {' '.join(args)!r} (parameters go after --ros-args)")
-    signals = ShutdownSignals()
-    node = Node(PROGRAM)
-    try:
-        settings = declare_parameters(node, PARAMETERS)
-        warn_unknown_parameters(node, PARAMETERS)
-        recorder = Recorder(node, settings)
-        executor = SingleThreadedExecutor()
-        executor.add_node(node)
-        # The messages are waited for on a wait set of the recorded subscriptions and taken in bursts, not one per
-        # executor turn: rclpy's spin_once costs more than writing the message (the demo's recorder spent 57 % of
-        # its time in it, at 20 messages a step). The executor gets a turn every EXECUTOR_TURN_S for the timers
-        # (discovery, flush) and the parameter services.
-        waiter, watched, turn = None, None, ServiceSlot(EXECUTOR_TURN_S)
-        while not signals.requested and rclpy.ok():
-            subscriptions = recorder.subscriptions()
-            if subscriptions != watched:
-                watched, waiter = subscriptions, SubscriptionWaiter(node.context, subscriptions)
-            ready = waiter.wait_ready(EXECUTOR_TURN_S)
-            if ready and recorder.header_times:
-                # A state's topics come as a burst: wait for the rest of it and take it in one pass, instead of a
-                # wake-up for each message (the demo's closed loop: 9.2x -> 12.5x real time, mean of four runs).
-                # Only where the log time does not depend on when a message is taken.
-                time.sleep(BURST_WAIT_S)
-                recorder.take_pending()
-            else:
-                recorder.take_ready(ready)
-            if turn.due():
-                executor.spin_once(timeout_sec=0.0)
-        # Take what is still queued in the subscriptions before closing the file: spin until a few rounds in a
-        # row bring no message (or the drain timeout passes).
-        deadline, idle_rounds = time.monotonic() + settings["drain_timeout_s"], 0
-        while idle_rounds < 3 and time.monotonic() < deadline:
-            before = recorder.received
-            executor.spin_once(timeout_sec=0.02)
+
+def _spin(run: NodeRun, recorder: Recorder) -> int:
+    import rclpy
+
+    executor, settings = run.executor, recorder.settings
+    # The messages are waited for on a wait set of the recorded subscriptions and taken in bursts, not one per
+    # executor turn: rclpy's spin_once costs more than writing the message (the demo's recorder spent 57 % of
+    # its time in it, at 20 messages a step). The executor gets a turn every EXECUTOR_TURN_S for the timers
+    # (discovery, flush) and the parameter services.
+    waiter, watched, turn = None, None, ServiceSlot(EXECUTOR_TURN_S)
+    while not run.signals.requested and rclpy.ok():
+        subscriptions = recorder.subscriptions()
+        if subscriptions != watched:
+            watched, waiter = subscriptions, SubscriptionWaiter(run.node.context, subscriptions)
+        ready = waiter.wait_ready(EXECUTOR_TURN_S)
+        if ready and recorder.header_times:
+            # A state's topics come as a burst: wait for the rest of it and take it in one pass, instead of a
+            # wake-up for each message (the demo's closed loop: 9.2x -> 12.5x real time, mean of four runs).
+            # Only where the log time does not depend on when a message is taken.
+            time.sleep(BURST_WAIT_S)
             recorder.take_pending()
-            idle_rounds = idle_rounds + 1 if recorder.received == before else 0
-        statistics = recorder.finish()
-        types = {topic: entry.type_name for topic, entry in recorder.recorded.items()}
-        types.update({t: recorder.writer.topics[t].type_name for t in recorder.writer.topics if t not in types})
-        print(format_statistics(statistics, types, time.monotonic() - recorder.started), flush=True)
-        return 0
-    finally:
-        signals.restore()
-        node.destroy_node()
+        else:
+            recorder.take_ready(ready)
+        if turn.due():
+            executor.spin_once(timeout_sec=0.0)
+    # Take what is still queued in the subscriptions before closing the file: spin until a few rounds in a
+    # row bring no message (or the drain timeout passes).
+    deadline, idle_rounds = time.monotonic() + settings["drain_timeout_s"], 0
+    while idle_rounds < 3 and time.monotonic() < deadline:
+        before = recorder.received
+        executor.spin_once(timeout_sec=0.02)
+        recorder.take_pending()
+        idle_rounds = idle_rounds + 1 if recorder.received == before else 0
+    statistics = recorder.finish()
+    types = {topic: entry.type_name for topic, entry in recorder.recorded.items()}
+    types.update({t: recorder.writer.topics[t].type_name for t in recorder.writer.topics if t not in types})
+    print(format_statistics(statistics, types, time.monotonic() - recorder.started), flush=True)
+    return 0
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Console-script entry point: ``recorder [--ros-args ...]``; returns the exit status."""
-    return run_main(PROGRAM, _run, argv)
+    return run_node(PROGRAM, argv, _setup, _spin)
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    raise SystemExit(main())

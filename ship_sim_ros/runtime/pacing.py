@@ -1,4 +1,4 @@
-"""The simulator node's pacing, without ROS: how fast sim time runs against the wall clock, and when it changes.
+"""The simulator's pacing, without ROS: how fast sim time runs against the wall clock, and when it changes.
 
 A :class:`Schedule` maps sim time to wall-clock deadlines at a real-time factor (sim seconds per wall second;
 ``inf`` = as fast as possible). It is restarted, from the current sim time at the current wall time, whenever
@@ -10,15 +10,24 @@ catch up on time that went by at another pace (or paused).
 parameters) while there is room for it, then a blocking wait on the rudder commands until just before the
 deadline, and the last :data:`SPIN_MARGIN_S` polling the clock, so that the state goes out at its deadline and not
 when the operating system next wakes the process (a sleep can end a scheduler tick late).
+
+After each step, :meth:`Schedule.account` counts a missed deadline (the step's state went out more than one step's
+wall time late) or, past :data:`MAX_LAG_S`, restarts the schedule. :class:`ServiceSlot` tells a hot loop when the
+executor (services, parameters) is due a turn.
 """
 
 from __future__ import annotations
 
 import math
+import time
+from collections.abc import Callable
 
-__all__ = ["EXECUTOR_ROOM_S", "MAX_TURN_DELAY_S", "MODES", "SPIN_MARGIN_S", "Schedule", "pace_factor", "paced_wait"]
+__all__ = ["EXECUTOR_ROOM_S", "MAX_LAG_S", "MAX_TURN_DELAY_S", "MODES", "SPIN_MARGIN_S", "Schedule", "ServiceSlot",
+           "pace_factor", "paced_wait"]
 
 MODES = ("realtime", "fast", "rtf")
+MAX_LAG_S = 0.5
+"""In paced modes, a simulation more than this far (wall seconds) behind its schedule restarts the schedule."""
 SPIN_MARGIN_S = 0.0005
 """The last stretch before a deadline is spent polling the clock instead of blocking [s]."""
 EXECUTOR_ROOM_S = 0.002
@@ -68,6 +77,10 @@ class Schedule:
         self.wall_origin = wall_now
         self.sim_origin = sim_now
         self.restarts = 0
+        self.missed_deadlines = 0
+        """Steps whose state was due more than one step's wall time before it was ready (see :meth:`account`)."""
+        self.lag_restarts = 0
+        """Restarts because the simulation fell more than :data:`MAX_LAG_S` behind (see :meth:`account`)."""
 
     @property
     def paced(self) -> bool:
@@ -93,3 +106,47 @@ class Schedule:
         """A new pace from now on (the time already simulated keeps the deadlines it had)."""
         self.factor = factor
         self.restart(wall_now, sim_now)
+
+    def account(self, wall_now: float, sim_t: float, dt: float) -> float | None:
+        """A step to ``sim_t`` is done at ``wall_now``: count it as a missed deadline when its state is more than one
+        step (``dt``) of wall time late, or restart the schedule from now when it is more than :data:`MAX_LAG_S`
+        late (no burst of steps to catch up). Returns the lag [s] when it restarted, else None."""
+        if not self.paced:
+            return None
+        lag = wall_now - self.deadline(sim_t)
+        if lag > MAX_LAG_S:
+            self.lag_restarts += 1
+            self.restart(wall_now, sim_t)
+            return lag
+        if lag > self.step_wall(dt):
+            self.missed_deadlines += 1
+        return None
+
+
+class ServiceSlot:
+    """When a hot loop should hand the executor a turn (services, parameters): every ``interval_s`` of wall time."""
+
+    def __init__(self, interval_s: float, clock: Callable[[], float] = time.monotonic) -> None:
+        self.interval = interval_s
+        self.clock = clock
+        self.next = clock()
+
+    def due(self) -> bool:
+        """True (and the next turn scheduled) when a turn is due."""
+        now = self.clock()
+        if now < self.next:
+            return False
+        self.next = now + self.interval
+        return True
+
+    def left(self) -> float:
+        """Wall time until the next turn [s] (0 when due)."""
+        return max(0.0, self.next - self.clock())
+
+    def overdue(self) -> float:
+        """How long the next turn has been due [s] (negative: due in that much)."""
+        return self.clock() - self.next
+
+    def take(self) -> None:
+        """A turn taken now: the next one an interval from now."""
+        self.next = self.clock() + self.interval
