@@ -1,7 +1,7 @@
 """Cost of one nonlinear Froude-Krylov evaluation and of one RK4 step for the SSPA 2733 ro-ro (41 sections).
 
 Prints microseconds per call, for a regular wave and a 100-component short-crested irregular sea.
-Target (issue step 1): one RK4 step in a regular wave under 0.5 ms on the 2-core CI machine.
+Target: one RK4 step in a regular wave under 0.5 ms on the 2-core CI machine.
 
     python benchmarks/bench_froude_krylov.py [--json]
 """
