@@ -9,13 +9,13 @@ import math
 import numpy as np
 import pytest
 
-from ship_sim_ros.physics.hydrodynamics.sections import (
+from ship_sim_ros.physics.hydrodynamics.lewis_forms import (
     infinite_frequency_added_mass,
     lewis_area_coefficient_bounds,
     lewis_coefficients,
     lewis_contour,
-    section_coefficients,
 )
+from ship_sim_ros.physics.hydrodynamics.sections import section_coefficients
 
 # (H0 = B/2T, sigma, a1, a3): the table of references.md.
 LEWIS_TABLE = [

@@ -72,12 +72,7 @@ from ..physics.manoeuvring.hull_forces import (
     mmg_kinematics_kernel,
 )
 from ..physics.manoeuvring.propeller import PropellerForce, propeller_load_kernel, propeller_wake
-from ..physics.manoeuvring.rudder import (
-    RudderActuator,
-    RudderForce,
-    rudder_load_kernel,
-    steering_gear_step,
-)
+from ..physics.manoeuvring.rudder import RudderActuator, RudderForce, rudder_load_kernel, steering_gear_step
 from ..physics.sea.waves import WaveField
 from ..physics.vessel.manoeuvring_data import MMGHullCoefficients, PropellerParameters, RudderParameters
 from ..physics.vessel.ship import Ship

@@ -32,6 +32,7 @@ Layout (every length in m, hull frame: x from the AP, z from the keel)::
       propeller: {k0, k1, k2, thrust_deduction, wake_fraction, x_P, revolutions_rps (optional), ...}
       rudder: {epsilon, kappa, gamma_plus, gamma_minus, l_R, t_R, a_H, x_H, lift_gradient (optional),
                max_angle_deg, max_rate_deg_s}
+    sections: lewis | close_fit        # optional, strip theory's sections (default lewis: B, T, σ only)
     reference: {gm_m: 1.27, ...}       # optional published values, used by tests and reports
     notes: free text                   # optional
 
@@ -103,6 +104,7 @@ from ..physics.vessel.hydrostatics import upright_hydrostatics
 from ..physics.vessel.manoeuvring_data import MMGHullCoefficients, PropellerParameters, RudderParameters
 from ..physics.vessel.ship import (
     ROLL_DAMPING_MODES,
+    SECTION_MAPPINGS,
     BilgeKeel,
     ManoeuvringParameters,
     MassProperties,
@@ -457,6 +459,7 @@ def load_ship(path: str | Path) -> Ship:
                                         draught=draught, mass=mass_properties, rho=rho, rudders=rudders,
                                         propellers=propellers)
 
+    section_mapping = root.string("sections", "lewis", choices=SECTION_MAPPINGS)
     reference_node = root.mapping("reference", {})
     reference = {}
     for key in reference_node.data:
@@ -470,4 +473,4 @@ def load_ship(path: str | Path) -> Ship:
     return Ship(name=name, hull=hull, mass=mass_properties, rho=rho, length=length,
                 breadth=breadth, draught=draught, depth=depth, rudders=tuple(rudders),
                 propellers=tuple(propellers), bilge_keels=tuple(bilge_keels), reference=reference, gravity=GRAVITY,
-                roll_damping=roll_damping, manoeuvring=manoeuvring)
+                roll_damping=roll_damping, manoeuvring=manoeuvring, section_mapping=section_mapping)

@@ -92,226 +92,34 @@ Limits
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import NamedTuple
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import special
 
 from ..common.constants import GRAVITY, RHO_SEAWATER
+from .lewis_forms import (
+    InfiniteFrequencyAddedMass,
+    LewisCoefficients,
+    infinite_frequency_added_mass,
+    lewis_coefficients,
+)
+
+if TYPE_CHECKING:
+    from .close_fit import ConformalMapping
 
 __all__ = [
-    "LewisCoefficients",
-    "lewis_area_coefficient_bounds",
-    "lewis_coefficients",
-    "lewis_contour",
-    "InfiniteFrequencyAddedMass",
-    "infinite_frequency_added_mass",
     "SectionCoefficients",
     "section_coefficients",
     "lewis_section_coefficients",
+    "mapped_section_coefficients",
     "transfer_roll_reference",
 ]
 
 _Array = NDArray[np.float64]
 _CArray = NDArray[np.complex128]
-
-
-# ---------------------------------------------------------------------------------------------------------------
-# Lewis forms
-# ---------------------------------------------------------------------------------------------------------------
-
-
-class LewisCoefficients(NamedTuple):
-    """Lewis mapping ``z = M(ζ + a1/ζ + a3/ζ³)`` of an array of sections (all arrays of shape (n_sections,)).
-
-    Attributes:
-        scale: Lewis scale factor ``M = B / (2(1 + a1 + a3))`` [m]; zero for degenerate sections.
-        a1: first Lewis coefficient [-].
-        a3: second Lewis coefficient [-].
-        adjusted: True where the area coefficient was outside the conventional Lewis range and was clamped.
-        degenerate: True where the breadth or the draught is zero (ship ends); all coefficients are zero there.
-        area_coefficient: the area coefficient actually mapped (after clamping) [-].
-        breadth: waterline breadth B [m].
-        draught: draught T [m].
-    """
-
-    scale: _Array
-    a1: _Array
-    a3: _Array
-    adjusted: NDArray[np.bool_]
-    degenerate: NDArray[np.bool_]
-    area_coefficient: _Array
-    breadth: _Array
-    draught: _Array
-
-
-def lewis_area_coefficient_bounds(half_breadth_draught_ratio: ArrayLike) -> tuple[_Array, _Array]:
-    """Range of area coefficients ``σ = S/(BT)`` for which the conventional Lewis form exists.
-
-    SEAWAY (Journée & Adegeest 2003) gives, with ``H0 = B/(2T)``:
-
-        σ < (π/32)(10 + H0 + 1/H0),
-        σ > (3π/32)(2 − 1/H0)  for H0 ≥ 1,      σ > (3π/32)(2 − H0)  for H0 < 1.
-
-    Both are conformality limits of the mapping: on the upper bound ``a3 = −1/3`` (the discriminant
-    ``9 − 2C1`` of the Lewis equations vanishes, and beyond it ``dz/dζ`` has zeros outside the unit circle, i.e.
-    in the fluid); on the lower bound ``dz/dζ = 0`` on the contour, a cusp at the waterline
-    (``a1 = 1 − 3a3``, H0 ≥ 1) or at the keel (``a1 = −(1 − 3a3)``, H0 < 1). (Derived here from the mapping;
-    the bounds agree with the SEAWAY formulas.)
-
-    Args:
-        half_breadth_draught_ratio: ``H0 = B/(2T)`` (> 0).
-
-    Returns:
-        ``(sigma_min, sigma_max)`` arrays.
-    """
-    h0 = np.asarray(half_breadth_draught_ratio, dtype=float)
-    upper = math.pi / 32.0 * (10.0 + h0 + 1.0 / h0)
-    lower = np.where(h0 >= 1.0, 3.0 * math.pi / 32.0 * (2.0 - 1.0 / h0), 3.0 * math.pi / 32.0 * (2.0 - h0))
-    return lower, upper
-
-
-def lewis_coefficients(breadth: ArrayLike, draught: ArrayLike, area_coefficient: ArrayLike) -> LewisCoefficients:
-    """Lewis coefficients of sections from their waterline breadth, draught and area coefficient.
-
-    With ``H0 = B/(2T)``, ``σ = S/(BT)`` and ``r = (H0 − 1)/(H0 + 1)`` (SEAWAY; Journée & Massie 2001;
-    von Kerczek & Tuck 1969):
-
-        C1 = (3 + 4σ/π) + (1 − 4σ/π) r²,
-        a3 = (−C1 + 3 + sqrt(9 − 2 C1)) / C1,
-        a1 = (1 + a3) r,
-        M  = B / (2(1 + a1 + a3)),
-
-    so that the contour has half-breadth ``M(1 + a1 + a3) = B/2``, draught ``M(1 − a1 + a3) = T`` and area
-    ``(π/2) M² (1 − a1² − 3 a3²) = σ B T``.
-
-    Fallback outside the conventional range (see :func:`lewis_area_coefficient_bounds`): σ is clamped to the
-    nearest bound and ``adjusted`` is set for that section; B and T are kept, so the mapped area differs from the
-    actual one (``area_coefficient`` holds the σ used). For example a triangle (σ = 0.5) is a conventional Lewis
-    form only for 0.302 < H0 < 3.31; a flat triangle with H0 = 5 is mapped with σ = (3π/32)(2 − 1/5) = 0.530.
-    Bulbous sections with σ above the upper bound (> 1.178 at H0 = 1) are clamped down. Sections whose breadth
-    or draught is zero (the ends of a ship) are ``degenerate``: their coefficients are zero, never NaN.
-
-    Args:
-        breadth: waterline breadth(s) B [m], ≥ 0.
-        draught: draught(s) T [m], ≥ 0.
-        area_coefficient: sectional area coefficient(s) σ [-]; ignored for degenerate sections.
-
-    Returns:
-        :class:`LewisCoefficients`, arrays broadcast to one dimension.
-
-    Raises:
-        ValueError: on negative or non-finite breadth or draught, or a non-finite area coefficient of a
-            non-degenerate section.
-    """
-    b, t, s = np.broadcast_arrays(*(np.atleast_1d(np.asarray(v, dtype=float)) for v in
-                                    (breadth, draught, area_coefficient)))
-    b, t, s = (np.array(v, dtype=float).ravel() for v in (b, t, s))
-    if not (np.all(np.isfinite(b)) and np.all(np.isfinite(t))):
-        raise ValueError("breadth and draught must be finite")
-    if np.any(b < 0.0) or np.any(t < 0.0):
-        raise ValueError("breadth and draught must be non-negative")
-    degenerate = (b <= 0.0) | (t <= 0.0)
-    ok = ~degenerate
-    if not np.all(np.isfinite(s[ok])):
-        raise ValueError("area coefficient must be finite for sections of non-zero breadth and draught")
-
-    scale = np.zeros_like(b)
-    a1 = np.zeros_like(b)
-    a3 = np.zeros_like(b)
-    sigma = np.zeros_like(b)
-    adjusted = np.zeros(b.shape, dtype=bool)
-    if np.any(ok):
-        h0 = b[ok] / (2.0 * t[ok])
-        lower, upper = lewis_area_coefficient_bounds(h0)
-        s_ok = np.clip(s[ok], lower, upper)
-        adjusted[ok] = s_ok != s[ok]
-        r = (h0 - 1.0) / (h0 + 1.0)
-        c1 = (3.0 + 4.0 * s_ok / math.pi) + (1.0 - 4.0 * s_ok / math.pi) * r * r
-        # On the upper bound 9 − 2C1 = 0 exactly; guard the rounding.
-        a3_ok = (-c1 + 3.0 + np.sqrt(np.maximum(9.0 - 2.0 * c1, 0.0))) / c1
-        a1_ok = (1.0 + a3_ok) * r
-        scale[ok] = b[ok] / (2.0 * (1.0 + a1_ok + a3_ok))
-        a1[ok] = a1_ok
-        a3[ok] = a3_ok
-        sigma[ok] = s_ok
-    return LewisCoefficients(scale, a1, a3, adjusted, degenerate, sigma, b, t)
-
-
-def lewis_contour(lewis: LewisCoefficients, theta: ArrayLike) -> tuple[_Array, _Array]:
-    """Points of the Lewis contours in the body frame (y to port, z up, origin in the waterline).
-
-    ``y = M[(1 + a1) sin θ − a3 sin 3θ]``, ``z = −M[(1 − a1) cos θ + a3 cos 3θ]``; θ = 0 at the keel,
-    θ = π/2 at the port waterline (θ < 0 gives the starboard side).
-
-    Args:
-        lewis: Lewis coefficients of n sections.
-        theta: parameter values, shape (n_theta,).
-
-    Returns:
-        ``(y, z)``, each of shape (n_sections, n_theta) [m].
-    """
-    th = np.atleast_1d(np.asarray(theta, dtype=float))[None, :]
-    m, a1, a3 = (np.asarray(v)[:, None] for v in (lewis.scale, lewis.a1, lewis.a3))
-    y = m * ((1.0 + a1) * np.sin(th) - a3 * np.sin(3.0 * th))
-    z = -m * ((1.0 - a1) * np.cos(th) + a3 * np.cos(3.0 * th))
-    return y, z
-
-
-# ---------------------------------------------------------------------------------------------------------------
-# Infinite-frequency limits
-# ---------------------------------------------------------------------------------------------------------------
-
-
-class InfiniteFrequencyAddedMass(NamedTuple):
-    """Added masses per unit length for ω → ∞, about the origin in the waterline (body convention).
-
-    Attributes: ``a22`` [kg/m], ``a33`` [kg/m], ``a44`` [kg·m], ``a24`` [kg] (= a42), each (n_sections,).
-    """
-
-    a22: _Array
-    a33: _Array
-    a44: _Array
-    a24: _Array
-
-
-def infinite_frequency_added_mass(lewis: LewisCoefficients, rho: float = RHO_SEAWATER) -> InfiniteFrequencyAddedMass:
-    """Closed-form ω → ∞ added masses of Lewis forms.
-
-    For ``ω → ∞`` the free-surface condition becomes ``Φ = 0``; reflecting the section in the waterline gives a
-    double body in unbounded fluid whose stream function on the unit circle of the ζ-plane is known. The
-    section's added mass is half that of the double body, whose kinetic energy per unit velocity squared is
-    ``(ρπ/2) Σ n |c_n|²`` for ``W = Σ c_n ζ^(−n)`` (conformal invariance of the Dirichlet integral; cf. Lewis
-    1929, Tasai 1961, Journée & Massie 2001). Derived here:
-
-    - heave (rigid translation of the double body; Lewis 1929):
-      ``a33 = (ρπM²/2) [(1 + a1)² + 3 a3²]``;
-    - sway (stream function ``|Y|`` on the double body; Fourier series summed in closed form here):
-      ``a22 = (2ρM²/π) [(1 − a1)² + 2 a3 (1 − a1) + (19/3) a3²]``  (semicircle: ``2ρR²/π``);
-    - roll about the origin (rigid rotation of the double body):
-      ``a44 = ρπM⁴ [a1² (1 + a3)² + 2 a3²]``  (zero for a circle);
-    - sway-roll coupling about the origin, body convention (port sway, port-side-up roll):
-      ``a24 = −ρM³ [2 a1 (1 + a3)(2(1 − a1)/3 + 6 a3/5) + 4 a3 (2(1 − a1)/15 − 6 a3/7)]``.
-
-    Degenerate sections give zeros. The numerical solution of :func:`lewis_section_coefficients` tends to these
-    values (see the tests).
-
-    Args:
-        lewis: Lewis coefficients.
-        rho: water density [kg/m³].
-
-    Returns:
-        :class:`InfiniteFrequencyAddedMass`.
-    """
-    m, a1, a3 = (np.asarray(v, dtype=float) for v in (lewis.scale, lewis.a1, lewis.a3))
-    a33 = 0.5 * rho * math.pi * m**2 * ((1.0 + a1) ** 2 + 3.0 * a3**2)
-    a22 = 2.0 * rho * m**2 / math.pi * ((1.0 - a1) ** 2 + 2.0 * a3 * (1.0 - a1) + 19.0 / 3.0 * a3**2)
-    a44 = rho * math.pi * m**4 * (a1**2 * (1.0 + a3) ** 2 + 2.0 * a3**2)
-    a24_plane = rho * m**3 * (2.0 * a1 * (1.0 + a3) * (2.0 * (1.0 - a1) / 3.0 + 6.0 * a3 / 5.0)
-                              + 4.0 * a3 * (2.0 * (1.0 - a1) / 15.0 - 6.0 * a3 / 7.0))
-    return InfiniteFrequencyAddedMass(a22, a33, a44, -a24_plane)
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -353,7 +161,9 @@ class SectionCoefficients:
         residual_heave: relative least-squares residual of the heave body boundary condition [-].
         residual_sway_roll: the larger of the sway and roll residuals [-].
         multipoles_heave, multipoles_sway_roll: multipoles used per pair (0 for degenerate sections).
-        lewis: the Lewis coefficients used.
+        lewis: the Lewis coefficients used (``None`` for close-fit sections).
+        mapping: the close-fit mapping used (``physics.hydrodynamics.close_fit.ConformalMapping``; ``None`` for
+            Lewis forms).
     """
 
     omega: _Array
@@ -376,7 +186,8 @@ class SectionCoefficients:
     residual_sway_roll: _Array
     multipoles_heave: NDArray[np.int_]
     multipoles_sway_roll: NDArray[np.int_]
-    lewis: LewisCoefficients
+    lewis: LewisCoefficients | None
+    mapping: ConformalMapping | None = None
 
 
 def _gauss_legendre_half_pi(n: int) -> tuple[_Array, _Array]:
@@ -408,19 +219,52 @@ def _scaled_exp1(w: _CArray) -> _CArray:
     return out
 
 
-def _contour(a1: _Array, a3: _Array, theta: _Array) -> tuple[_Array, _Array, _Array, _Array]:
-    """``X, Y, dX/dθ, dY/dθ`` of Lewis contours in M = 1 units (Y downwards), shape (n_sections, n_theta)."""
+def _contour(a1: _Array, a3: _Array, theta: _Array,
+             higher: _Array | None = None) -> tuple[_Array, _Array, _Array, _Array]:
+    """``X, Y, dX/dθ, dY/dθ`` of mapped contours in M = 1 units (Y downwards), shape (n_sections, n_theta).
+
+    ``X + iY = ζ + Σ_n a_(2n−1) ζ^(−(2n−1))`` on ``ζ = i e^(−iθ)``, where ``ζ^(−(2n−1)) = (−1)^n (−sin(2n−1)θ
+    + i cos(2n−1)θ)``: ``X = Σ_n (−1)^(n+1) a_(2n−1) sin(2n−1)θ``, ``Y = Σ_n (−1)^n a_(2n−1) cos(2n−1)θ`` with
+    ``a_(−1) = 1`` (de Jong 1973; SEAWAY). ``higher`` holds ``a5, a7, …`` (n_sections, N − 2) of a close-fit
+    mapping; without it the contour is the Lewis form.
+    """
     t = theta[None, :]
     c1, s1, c3, s3 = np.cos(t), np.sin(t), np.cos(3.0 * t), np.sin(3.0 * t)
     p, q, r = (1.0 + a1)[:, None], (1.0 - a1)[:, None], a3[:, None]
-    return p * s1 - r * s3, q * c1 + r * c3, p * c1 - 3.0 * r * c3, -q * s1 - 3.0 * r * s3
+    x, y = p * s1 - r * s3, q * c1 + r * c3
+    dx, dy = p * c1 - 3.0 * r * c3, -q * s1 - 3.0 * r * s3
+    if higher is not None:
+        for j in range(higher.shape[1]):
+            n = j + 3  # a_(2n−1) = a5, a7, ...
+            k = 2 * n - 1
+            sign = 1.0 if n % 2 else -1.0  # (−1)^(n+1)
+            a = higher[:, j, None]
+            ck, sk = np.cos(k * t), np.sin(k * t)
+            x = x + sign * a * sk
+            y = y - sign * a * ck
+            dx = dx + sign * k * a * ck
+            dy = dy + sign * k * a * sk
+    return x, y, dx, dy
 
 
-def _multipole_terms(a1: _Array, a3: _Array, theta: _Array, m: int, antisymmetric: bool) -> tuple[_CArray, _CArray]:
+def _waterline_half_breadth(a1: _Array, a3: _Array, higher: _Array | None) -> _Array:
+    """``X(π/2) = 1 + Σ_n a_(2n−1)`` in M = 1 units (``sin((2n−1)π/2) = (−1)^(n+1)``)."""
+    bw = 1.0 + a1 + a3
+    return bw if higher is None else bw + np.sum(higher, axis=1)
+
+
+def _multipole_terms(a1: _Array, a3: _Array, theta: _Array, m: int, antisymmetric: bool,
+                     higher: _Array | None = None) -> tuple[_CArray, _CArray]:
     """``(g, h)`` of the multipole ``W_m = g + iK̄ h`` on the contour ``ζ = i e^(−iθ)``, shape (ns, n_theta).
 
     ``g`` is real on the real ζ-axis (the free surface) and ``dh/dζ = g dz/dζ`` (M = 1), which makes
     ``Re[K̄ W + i dW/dz] = 0`` there, i.e. the free-surface condition ``KΦ + ∂Φ/∂Y = 0`` (Tasai 1959, 1961).
+    With ``g = (−1)^m ζ^(−L)`` (L = 2m heave, 2m + 1 sway/roll) and ``dz/dζ = 1 − Σ_(n≥1) (2n−1) a_(2n−1) ζ^(−2n)``
+    this integrates to the sum over all mapping coefficients (de Jong 1973; SEAWAY, close-fit sections)
+
+        h = (−1)^(m+1) [ζ^(−(L−1))/(L−1) − Σ_(n≥1) (2n−1) a_(2n−1) ζ^(−(L+2n−1))/(L+2n−1)],
+
+    whose first two terms (a1, a3) are Tasai's Lewis-form multipoles; ``higher`` adds a5, a7, ….
     """
     zi = (1.0 / (1j * np.exp(-1j * theta)))[None, :]
     a1c = a1[:, None]
@@ -428,7 +272,12 @@ def _multipole_terms(a1: _Array, a3: _Array, theta: _Array, m: int, antisymmetri
     sign = -1.0 if m % 2 else 1.0
     n = 2 * m + 1 if antisymmetric else 2 * m  # order of the leading term ζ^(−n)
     g = sign * zi**n
-    h = -sign * (zi ** (n - 1) / (n - 1) - a1c * zi ** (n + 1) / (n + 1) - 3.0 * a3c * zi ** (n + 3) / (n + 3))
+    bracket = zi ** (n - 1) / (n - 1) - a1c * zi ** (n + 1) / (n + 1) - 3.0 * a3c * zi ** (n + 3) / (n + 3)
+    if higher is not None:
+        for j in range(higher.shape[1]):
+            k = 2 * j + 5
+            bracket = bracket - k * higher[:, j, None] * zi ** (n + k) / (n + k)
+    h = -sign * bracket
     return np.broadcast_to(g, h.shape), h
 
 
@@ -445,8 +294,9 @@ class _SourceCache:
     """``e^w E1(w)`` of the wave source on the Gauss points of every pair, shared by the heave and the
     sway/roll problems (it is the dominant cost), computed on demand per number of points."""
 
-    def __init__(self, a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Array) -> None:
-        self._a1, self._a3, self._sec, self._kbar = a1_s, a3_s, sec, kbar
+    def __init__(self, a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Array,
+                 higher: _Array | None = None) -> None:
+        self._a1, self._a3, self._sec, self._kbar, self._higher = a1_s, a3_s, sec, kbar, higher
         self._store: dict[int, tuple[_CArray, _CArray, NDArray[np.bool_]]] = {}
 
     def get(self, n_points: int, pairs: NDArray[np.intp]) -> tuple[_CArray, _CArray]:
@@ -459,17 +309,18 @@ class _SourceCache:
         todo = pairs[~done[pairs]]
         if todo.size:
             theta, _ = _gauss_legendre_half_pi(n_points)
-            x, y, _, _ = _contour(self._a1, self._a3, theta)
+            x, y, _, _ = _contour(self._a1, self._a3, theta, self._higher)
             sec = self._sec[todo]
             kb = self._kbar[todo]
             pts[todo] = _scaled_exp1(1j * kb[:, None] * (x + 1j * y)[sec])
-            wl[todo] = _scaled_exp1(1j * kb * (1.0 + self._a1 + self._a3)[sec])
+            wl[todo] = _scaled_exp1(1j * kb * _waterline_half_breadth(self._a1, self._a3, self._higher)[sec])
             done[todo] = True
         return pts[pairs], wl[pairs]
 
 
 def _solve_pairs(a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Array, n: int, n_points: int,
-                 antisymmetric: bool, e1: tuple[_CArray, _CArray] | None = None) -> _ModeResult:
+                 antisymmetric: bool, e1: tuple[_CArray, _CArray] | None = None,
+                 higher: _Array | None = None) -> _ModeResult:
     """Ursell-Tasai radiation problems of one symmetry class on (section, frequency) pairs, M = 1 units.
 
     Per unit body velocity, the body condition ``Σ_m P_m ΔΨ_m + s (ΔΨ_s + iΔΨ_r) = Δψ_b`` is solved in the
@@ -488,12 +339,15 @@ def _solve_pairs(a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Array
         n_points: Gauss points on the half contour.
         antisymmetric: sway/roll (True) or heave (False).
         e1: ``e^w E1(w)`` on the points and at the waterline of these pairs, if already known.
+        higher: mapping coefficients a5, a7, … of close-fit sections, (ns, N − 2); ``None`` for Lewis forms.
     """
     theta, weights = _gauss_legendre_half_pi(n_points)
-    theta_f, weights_f = _gauss_legendre_half_pi(max(4 * n + 16, 64))
-    x, y, dx, dy = _contour(a1_s, a3_s, theta)
-    xf, yf, dxf, dyf = _contour(a1_s, a3_s, theta_f)
-    bw = 1.0 + a1_s + a3_s  # waterline half-breadth (θ = π/2, Y = 0)
+    # The pressure integrals resolve the highest power of ζ: 4 more points per mapping term beyond a3.
+    extra = 0 if higher is None else 4 * higher.shape[1]
+    theta_f, weights_f = _gauss_legendre_half_pi(max(4 * n + 16 + extra, 64))
+    x, y, dx, dy = _contour(a1_s, a3_s, theta, higher)
+    xf, yf, dxf, dyf = _contour(a1_s, a3_s, theta_f, higher)
+    bw = _waterline_half_breadth(a1_s, a3_s, higher)  # waterline half-breadth (θ = π/2, Y = 0)
     if antisymmetric:
         # Sway force F_X: ℓ = −2 dY/dθ; roll moment (X→Y): ℓ = 2 (X dX/dθ + Y dY/dθ).
         ells = [-2.0 * dy, 2.0 * (x * dx + y * dy)]
@@ -512,11 +366,11 @@ def _solve_pairs(a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Array
     f0 = np.empty((len(ells), ns, n))
     f1 = np.empty((len(ells), ns, n))
     for k in range(n):
-        g, h = _multipole_terms(a1_s, a3_s, th_all, k + 1, antisymmetric)
+        g, h = _multipole_terms(a1_s, a3_s, th_all, k + 1, antisymmetric, higher)
         # W = g + iK̄h:  Ψ = Im g + K̄ Re h,  Φ = Re g − K̄ Im h.
         psi0[:, :, k] = g.imag[:, :nj] - g.imag[:, nj:]
         psi1[:, :, k] = h.real[:, :nj] - h.real[:, nj:]
-        gf, hf = _multipole_terms(a1_s, a3_s, theta_f, k + 1, antisymmetric)
+        gf, hf = _multipole_terms(a1_s, a3_s, theta_f, k + 1, antisymmetric, higher)
         for i, ell in enumerate(ells_f):
             f0[i, :, k] = np.sum(gf.real * ell * weights_f, axis=1)
             f1[i, :, k] = -np.sum(hf.imag * ell * weights_f, axis=1)
@@ -615,9 +469,11 @@ def _multipole_ladder(n_multipoles: int, max_multipoles: int) -> list[int]:
 
 def _solve_adaptive(a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Array, ladder: list[int],
                     start: NDArray[np.intp], n_points: int | None, tolerance: float, antisymmetric: bool,
-                    cache: _SourceCache) -> tuple[_ModeResult, NDArray[np.int_]]:
+                    cache: _SourceCache, higher: _Array | None = None) -> tuple[_ModeResult, NDArray[np.int_]]:
     """Solve each pair from its starting level of the ladder on, re-solving it with the next level while its
-    boundary-condition residual exceeds ``tolerance``. Returns the merged result and the count used per pair."""
+    boundary-condition residual exceeds ``tolerance``. Returns the merged result and the count used per pair.
+    The default number of points, ``max(24, 2N)``, grows by 4 per close-fit term beyond a3 (``higher``)."""
+    extra = 0 if higher is None else 4 * higher.shape[1]
     n_pairs = kbar.shape[0]
     n_shapes = 2 if antisymmetric else 1
     strength = [np.zeros(n_pairs, dtype=complex) for _ in range(n_shapes)]
@@ -629,8 +485,9 @@ def _solve_adaptive(a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Ar
         active = np.flatnonzero(failing | (start == level))
         if active.size == 0:
             continue
-        pts = max(24, 2 * n) if n_points is None else int(n_points)
-        sub = _solve_pairs(a1_s, a3_s, sec[active], kbar[active], n, pts, antisymmetric, cache.get(pts, active))
+        pts = max(24, 2 * n + extra) if n_points is None else int(n_points)
+        sub = _solve_pairs(a1_s, a3_s, sec[active], kbar[active], n, pts, antisymmetric, cache.get(pts, active),
+                           higher)
         for i in range(n_shapes):
             strength[i][active] = sub.strength[i]
             for k in range(n_shapes):
@@ -663,6 +520,10 @@ def lewis_section_coefficients(lewis: LewisCoefficients, omega: ArrayLike, *, rh
     0.05 ≤ H0 ≤ 20 and ``ω' = ω sqrt(B/2g) ≤ 4``; the residual that remains is returned (``residual_heave``,
     ``residual_sway_roll``) so that unconverged pairs can be recognised.
 
+    The same solver runs on close-fit sections
+    (``physics.hydrodynamics.close_fit.close_fit_section_coefficients``), of which the Lewis form is the
+    two-term case.
+
     Args:
         lewis: Lewis coefficients of n sections (see :func:`lewis_coefficients`).
         omega: circular frequencies ω > 0 [rad/s], shape (n_omega,) or scalar.
@@ -680,6 +541,34 @@ def lewis_section_coefficients(lewis: LewisCoefficients, omega: ArrayLike, *, rh
     Raises:
         ValueError: if a frequency is not positive and finite, or the numbers of terms are inconsistent.
     """
+    result = mapped_section_coefficients(lewis.scale, lewis.a1, lewis.a3, None, lewis.degenerate, lewis.breadth,
+                                         lewis.draught, infinite_frequency_added_mass(lewis, rho), omega, rho=rho,
+                                         gravity=gravity, n_multipoles=n_multipoles, max_multipoles=max_multipoles,
+                                         residual_tolerance=residual_tolerance, n_points=n_points)
+    return replace(result, lewis=lewis)
+
+
+def mapped_section_coefficients(scale: ArrayLike, a1: ArrayLike, a3: ArrayLike, higher: ArrayLike | None,
+                                degenerate: ArrayLike, breadth: ArrayLike, draught: ArrayLike,
+                                infinite: InfiniteFrequencyAddedMass, omega: ArrayLike, *, rho: float = RHO_SEAWATER,
+                                gravity: float = GRAVITY, n_multipoles: int = 12, max_multipoles: int = 96,
+                                residual_tolerance: float = 2e-3, n_points: int | None = None) -> SectionCoefficients:
+    """The Ursell-Tasai solution on sections mapped by ``z = M(ζ + a1/ζ + a3/ζ³ + Σ a_(2n−1)/ζ^(2n−1))``.
+
+    The shared solver of :func:`lewis_section_coefficients` (``higher = None``) and of close-fit sections
+    (``higher`` = a5, a7, …, shape (n_sections, N − 2)); see the former for the method and the convergence
+    control. ``infinite`` holds the ω → ∞ added masses of the same sections, which scale the damping residuals.
+    The returned ``lewis`` field is ``None`` (the callers set it).
+
+    Args:
+        scale, a1, a3: mapping scale M [m] and the first two coefficients, (n_sections,).
+        higher: further coefficients (n_sections, N − 2), or ``None``.
+        degenerate: True for sections of zero breadth or draught (all coefficients zero there).
+        breadth, draught: waterline breadth and draught [m] (they choose the starting number of multipoles).
+        infinite: :class:`InfiniteFrequencyAddedMass` of the sections.
+        omega, rho, gravity, n_multipoles, max_multipoles, residual_tolerance, n_points: see
+            :func:`lewis_section_coefficients`.
+    """
     om = np.atleast_1d(np.asarray(omega, dtype=float)).ravel()
     if not np.all(np.isfinite(om)) or np.any(om <= 0.0):
         raise ValueError("frequencies must be positive and finite (the 2D heave added mass diverges as ω → 0)")
@@ -687,32 +576,38 @@ def lewis_section_coefficients(lewis: LewisCoefficients, omega: ArrayLike, *, rh
         raise ValueError("need 1 <= n_multipoles <= max_multipoles")
     if n_points is not None and n_points <= max_multipoles:
         raise ValueError("n_points must exceed max_multipoles")
-    n_sec, n_om = lewis.scale.shape[0], om.shape[0]
+    scale_all = np.asarray(scale, dtype=float)
+    n_sec, n_om = scale_all.shape[0], om.shape[0]
     names = ("a22", "b22", "a33", "b33", "a44", "b44", "a24", "b24", "ah", "as", "ar", "dh", "ds", "dr", "dc",
              "resh", "resa")
     out = {name: np.zeros((n_sec, n_om)) for name in names}
     used_h = np.zeros((n_sec, n_om), dtype=int)
     used_a = np.zeros((n_sec, n_om), dtype=int)
-    valid = np.flatnonzero(~np.asarray(lewis.degenerate))
+    valid = np.flatnonzero(~np.asarray(degenerate))
     if valid.size:
-        m_s = np.asarray(lewis.scale, dtype=float)[valid]
-        a1_s = np.asarray(lewis.a1, dtype=float)[valid]
-        a3_s = np.asarray(lewis.a3, dtype=float)[valid]
+        m_s = scale_all[valid]
+        a1_s = np.asarray(a1, dtype=float)[valid]
+        a3_s = np.asarray(a3, dtype=float)[valid]
+        higher_s = None
+        if higher is not None and np.shape(higher)[1] > 0:
+            higher_s = np.asarray(higher, dtype=float).reshape(n_sec, -1)[valid]
         sec = np.repeat(np.arange(valid.size), n_om)
         om_p = np.tile(om, valid.size)
         kbar = om_p**2 / gravity * m_s[sec]
         ladder = _multipole_ladder(n_multipoles, max_multipoles)
         # Near-cusp forms start higher: N ≥ 2.4·max(H0, 1/H0) keeps flat and narrow forms within ~0.3 %.
-        h0 = np.asarray(lewis.breadth, dtype=float)[valid] / (2.0 * np.asarray(lewis.draught, dtype=float)[valid])
+        h0 = np.asarray(breadth, dtype=float)[valid] / (2.0 * np.asarray(draught, dtype=float)[valid])
         need = 2.4 * np.maximum(h0, 1.0 / h0)
         start_s = np.minimum(np.searchsorted(np.asarray(ladder, dtype=float), need - 1e-9), len(ladder) - 1)
         start = start_s[sec]
-        cache = _SourceCache(a1_s, a3_s, sec, kbar)
-        heave, nh = _solve_adaptive(a1_s, a3_s, sec, kbar, ladder, start, n_points, residual_tolerance, False, cache)
-        anti, na = _solve_adaptive(a1_s, a3_s, sec, kbar, ladder, start, n_points, residual_tolerance, True, cache)
+        cache = _SourceCache(a1_s, a3_s, sec, kbar, higher_s)
+        heave, nh = _solve_adaptive(a1_s, a3_s, sec, kbar, ladder, start, n_points, residual_tolerance, False, cache,
+                                    higher_s)
+        anti, na = _solve_adaptive(a1_s, a3_s, sec, kbar, ladder, start, n_points, residual_tolerance, True, cache,
+                                   higher_s)
         res = _coefficients(heave, anti, m_s[sec], om_p, kbar, rho)
         # Difference of the pressure-integral and far-field dampings in units of ω·a(∞) of the mode.
-        inf = infinite_frequency_added_mass(lewis._replace(scale=m_s, a1=a1_s, a3=a3_s), rho)
+        inf = InfiniteFrequencyAddedMass(*(np.asarray(v, dtype=float)[valid] for v in infinite))
         scales = {"dh": ("b33", inf.a33), "ds": ("b22", inf.a22), "dr": ("b44", inf.a44),
                   "dc": ("b24", np.sqrt(inf.a22 * inf.a44))}
         for key, (name, a_inf) in scales.items():
@@ -730,7 +625,7 @@ def lewis_section_coefficients(lewis: LewisCoefficients, omega: ArrayLike, *, rh
                                damping_residual_sway=out["ds"], damping_residual_roll=out["dr"],
                                damping_residual_coupling=out["dc"],
                                residual_heave=out["resh"], residual_sway_roll=out["resa"],
-                               multipoles_heave=used_h, multipoles_sway_roll=used_a, lewis=lewis)
+                               multipoles_heave=used_h, multipoles_sway_roll=used_a, lewis=None)
 
 
 def _coefficients(heave: _ModeResult, anti: _ModeResult, m: _Array, om: _Array, kbar: _Array,

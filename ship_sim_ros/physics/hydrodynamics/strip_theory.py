@@ -1,8 +1,8 @@
-"""Strip theory: 3D added mass and damping from 2D Lewis-form sections (Salvesen, Tuck & Faltinsen 1970).
+"""Strip theory: 3D added mass and damping from 2D sections (Salvesen, Tuck & Faltinsen 1970).
 
-The 2D coefficients of every section (:mod:`.sections`, Ursell-Tasai on Lewis forms, de Jong 1973) are
-tabulated once on a frequency grid and integrated along the hull. With ``∫`` over the length, x from G, roll
-coefficients about G, and ``ω`` the encounter frequency, Salvesen, Tuck & Faltinsen (1970, Table 1; no
+The 2D coefficients of every section (:mod:`.sections`, Ursell-Tasai on Lewis forms or close-fit sections,
+de Jong 1973) are tabulated once on a frequency grid and integrated along the hull. With ``∫`` over the length,
+x from G, roll coefficients about G, and ``ω`` the encounter frequency, Salvesen, Tuck & Faltinsen (1970, Table 1; no
 transom terms) give, from the zero-speed integrals ``A⁰``, ``B⁰``:
 
     A22 = ∫a22                        B22 = ∫b22
@@ -22,10 +22,14 @@ STF's axes are ours (x forward, y port, z up; pitch positive bow down, yaw posit
 carry over. Surge has no strip-theory coefficients.
 
 Section geometry comes from the hull at its calm-water equilibrium: at each station the waterline breadth, the
-draught below the local waterline and the immersed area (whose coefficient σ = S/(BT) fixes the Lewis form).
+draught below the local waterline and the immersed area (whose coefficient σ = S/(BT) fixes the Lewis form). A
+ship with ``section_mapping = "close_fit"`` maps instead the offsets below the local waterline by the close-fit
+conformal mapping (:mod:`.close_fit`; de Jong 1973; Journée & Adegeest 2003), which follows bulbs, hard chines
+and flat bottoms that a Lewis form rounds off.
 
 The section tables may be cached on disk, in a directory the caller passes (``cache_dir``; ``None``: no disk
-cache), keyed by the immersed geometry, the frequency grid and the water. The application chooses the directory
+cache), keyed by the section mapping, the immersed geometry (the offsets too, for close-fit sections), the
+frequency grid and the water. The application chooses the directory
 (``ship_sim_ros.io.cache.default_cache_directory``); the physics reads no environment.
 """
 
@@ -40,22 +44,35 @@ from pathlib import Path
 
 import numpy as np
 
+from ..geometry.hull import Hull
 from ..geometry.sections import SectionGeometry
 from ..vessel.hydrostatics import Equilibrium, HydrostaticModel
 from ..vessel.ship import Ship
-from .sections import infinite_frequency_added_mass, lewis_coefficients, section_coefficients, transfer_roll_reference
+from .close_fit import (
+    DEFAULT_CLOSE_FIT_TERMS,
+    close_fit_infinite_frequency_added_mass,
+    close_fit_mapping_of_hull,
+    close_fit_section_coefficients,
+)
+from .lewis_forms import infinite_frequency_added_mass, lewis_coefficients
+from .sections import section_coefficients, transfer_roll_reference
 
 __all__ = ["section_geometry", "SectionTables", "StripTheory", "default_frequency_grid"]
 
 _KINDS = ("a22", "b22", "a33", "b33", "a44", "b44", "a24", "b24")
 
 
+def _waterline_heights(ship: Ship, equilibrium: Equilibrium) -> np.ndarray:
+    """Height of the equilibrium waterline above the keel at each station: G is at equilibrium.z above the calm
+    surface."""
+    g = ship.centre_of_gravity
+    return g[2] - equilibrium.z + (ship.hull.stations - g[0]) * math.tan(equilibrium.pitch)
+
+
 def section_geometry(ship: Ship, equilibrium: Equilibrium) -> SectionGeometry:
     """Sections of ``ship`` cut at its calm-water equilibrium waterline (trim included, heel ignored), x from G."""
-    g = ship.centre_of_gravity
-    x_body = ship.hull.stations - g[0]
-    # Height of the waterline above the keel at each station: G is at equilibrium.z above the calm surface.
-    immersed = ship.hull.immersed_sections(g[2] - equilibrium.z + x_body * math.tan(equilibrium.pitch))
+    x_body = ship.hull.stations - ship.centre_of_gravity[0]
+    immersed = ship.hull.immersed_sections(_waterline_heights(ship, equilibrium))
     return SectionGeometry.from_immersed(x_body, immersed)
 
 
@@ -82,15 +99,24 @@ class SectionTables:
     waterline_height_of_g: float
 
 
-def _compute_tables(ship: Ship, omega: np.ndarray, geometry: SectionGeometry,
-                    waterline_height_of_g: float) -> SectionTables:
+def _compute_tables(ship: Ship, omega: np.ndarray, geometry: SectionGeometry, waterline_height_of_g: float,
+                    waterline: np.ndarray) -> SectionTables:
     geo = geometry
     live = (geo.breadth > 1e-6 * ship.breadth) & (geo.draught > 1e-6 * ship.draught)
     values = {kind: np.zeros((geo.x.size, omega.size)) for kind in _KINDS}
     infinite = {kind: np.zeros(geo.x.size) for kind in ("a22", "a33", "a44", "a24")}
-    if np.any(live):
+    if np.any(live) and ship.section_mapping == "close_fit":
+        hull = ship.hull
+        live_hull = Hull(hull.stations[live], hull.half_breadths[live], hull.heights[live])
+        mapping = close_fit_mapping_of_hull(live_hull, waterline[live])
+        coeffs = close_fit_section_coefficients(mapping, omega, rho=ship.rho, gravity=ship.gravity)
+        inf = close_fit_infinite_frequency_added_mass(mapping, rho=ship.rho)
+    elif np.any(live):
         coeffs = section_coefficients(geo.breadth[live], geo.draught[live], geo.area_coefficient[live], omega,
                                       rho=ship.rho, gravity=ship.gravity)
+        inf = infinite_frequency_added_mass(lewis_coefficients(geo.breadth[live], geo.draught[live],
+                                                               geo.area_coefficient[live]), rho=ship.rho)
+    if np.any(live):
         z_g = waterline_height_of_g
         for kind in ("a22", "b22", "a33", "b33"):
             values[kind][live] = getattr(coeffs, kind)
@@ -98,8 +124,6 @@ def _compute_tables(ship: Ship, omega: np.ndarray, geometry: SectionGeometry,
             c24, c44 = transfer_roll_reference(getattr(coeffs, f"{c}22"), getattr(coeffs, f"{c}24"),
                                                getattr(coeffs, f"{c}44"), z_g)
             values[f"{c}24"][live], values[f"{c}44"][live] = c24, c44
-        inf = infinite_frequency_added_mass(lewis_coefficients(geo.breadth[live], geo.draught[live],
-                                                               geo.area_coefficient[live]), rho=ship.rho)
         infinite["a22"][live], infinite["a33"][live] = inf.a22, inf.a33
         a24, a44 = transfer_roll_reference(inf.a22, inf.a24, inf.a44, z_g)
         infinite["a24"][live], infinite["a44"][live] = a24, a44
@@ -111,17 +135,22 @@ def _cache_key(ship: Ship, omega: np.ndarray, geometry: SectionGeometry, waterli
     for array in (omega, geometry.x, geometry.breadth, geometry.draught, geometry.area_coefficient,
                   geometry.centroid_depth):
         digest.update(np.ascontiguousarray(array, float).tobytes())
-    digest.update(repr((ship.rho, ship.gravity, float(waterline_height_of_g), "strip-v2")).encode())
+    mapping = ship.section_mapping
+    if mapping == "close_fit":
+        for array in (ship.hull.stations, ship.hull.half_breadths, ship.hull.heights):
+            digest.update(np.ascontiguousarray(array, float).tobytes())
+        mapping = f"close_fit-{DEFAULT_CLOSE_FIT_TERMS}"
+    digest.update(repr((ship.rho, ship.gravity, float(waterline_height_of_g), "strip-v2", mapping)).encode())
     return digest.hexdigest()[:32]
 
 
 class StripTheory:
     """3D strip-theory coefficients of one ship (Salvesen, Tuck & Faltinsen 1970).
 
-    With a ``cache_dir`` the section tables are cached on disk there, keyed by the hull's immersed geometry, the
-    frequency grid and the water (so by the content of the ship file, not its name): a second start reuses them.
-    A cache file that cannot be read or unpickled (a stale or older one) is recomputed and replaced. ``None``
-    (the default): no disk cache.
+    With a ``cache_dir`` the section tables are cached on disk there, keyed by the section mapping
+    (``ship.section_mapping``), the hull's immersed geometry, the frequency grid and the water (so by the content
+    of the ship file, not its name): a second start reuses them. A cache file that cannot be read or unpickled
+    (a stale or older one) is recomputed and replaced. ``None`` (the default): no disk cache.
     """
 
     def __init__(self, ship: Ship, omega: np.ndarray | None = None, equilibrium: Equilibrium | None = None,
@@ -131,6 +160,7 @@ class StripTheory:
         eq = equilibrium or HydrostaticModel(ship).equilibrium()
         geometry = section_geometry(ship, eq)
         self.cache_dir = None if cache_dir is None else Path(cache_dir)
+        self._waterline = _waterline_heights(ship, eq)
         self.tables = self._load_tables(geometry, float(eq.z))
         self._x = geometry.x
         self._integrals = {
@@ -144,7 +174,7 @@ class StripTheory:
 
     def _load_tables(self, geometry: SectionGeometry, waterline_height_of_g: float) -> SectionTables:
         if self.cache_dir is None:
-            return _compute_tables(self.ship, self.omega, geometry, waterline_height_of_g)
+            return _compute_tables(self.ship, self.omega, geometry, waterline_height_of_g, self._waterline)
         key = _cache_key(self.ship, self.omega, geometry, waterline_height_of_g)
         path = self.cache_dir / f"sections-{key}.pkl"
         if path.is_file():
@@ -153,7 +183,7 @@ class StripTheory:
                     return pickle.load(handle)
             except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError):  # a stale or older cache
                 pass
-        tables = _compute_tables(self.ship, self.omega, geometry, waterline_height_of_g)
+        tables = _compute_tables(self.ship, self.omega, geometry, waterline_height_of_g, self._waterline)
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
             temporary = path.with_suffix(f".{os.getpid()}.tmp")

@@ -86,7 +86,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..common.constants import GRAVITY, RHO_SEAWATER
 from ..geometry.sections import SectionGeometry, bilge_radius_estimate, section_geometry_from_hull
-from ..hydrodynamics.sections import lewis_coefficients, section_coefficients, transfer_roll_reference
+from ..hydrodynamics.lewis_forms import lewis_coefficients
+from ..hydrodynamics.sections import section_coefficients, transfer_roll_reference
 from ..vessel.ship import BilgeKeel, Ship
 
 if TYPE_CHECKING:

@@ -22,7 +22,7 @@ from .manoeuvring_data import (
 )
 
 __all__ = ["MassProperties", "Rudder", "Propeller", "BilgeKeel", "ROLL_DAMPING_MODES", "RollDampingSpecification",
-           "ManoeuvringParameters", "Ship"]
+           "ManoeuvringParameters", "SECTION_MAPPINGS", "Ship"]
 
 
 @dataclass(frozen=True)
@@ -152,6 +152,10 @@ class ManoeuvringParameters:
     source: str = ""
 
 
+SECTION_MAPPINGS = ("lewis", "close_fit")
+"""How strip theory maps the ship's sections: Lewis forms (B, T, σ) or the close-fit mapping of the offsets."""
+
+
 @dataclass(frozen=True)
 class Ship:
     """Everything the physics needs to know about one ship."""
@@ -173,6 +177,13 @@ class Ship:
     """The viscous roll damping of the time domain (``None``: none; ``physics.roll_damping.force`` builds it)."""
     manoeuvring: ManoeuvringParameters | None = None
     """The MMG hull, propeller and rudder model (``None``: the ship has none, so only the 3dof model runs)."""
+    section_mapping: str = "lewis"
+    """The sections of strip theory, one of :data:`SECTION_MAPPINGS` (``physics.hydrodynamics.strip_theory``)."""
+
+    def __post_init__(self) -> None:
+        if self.section_mapping not in SECTION_MAPPINGS:
+            raise ValueError(f"section mapping must be one of {', '.join(SECTION_MAPPINGS)}, "
+                             f"found {self.section_mapping!r}")
 
     @property
     def centre_of_gravity(self) -> np.ndarray:
