@@ -28,9 +28,11 @@ setup(
     ],
     python_requires=">=3.10",
     # The nodes and the physics need only these; the analysis extra adds the campaign runner (dask, tqdm) and the
-    # plots (matplotlib: ship-sim validate, the demo's time series). requirements.txt installs both extras.
+    # plots (matplotlib: ship-sim validate, the demo's time series); the bem extra the 3D panel method (Capytaine)
+    # and its NetCDF databases (xarray, netCDF4). requirements.txt installs all three.
     install_requires=["numpy>=1.24", "scipy>=1.10", "pyyaml>=6.0", "mcap>=1.1", "zstandard>=0.20", "numba>=0.59"],
     extras_require={"analysis": ["dask>=2024.1", "distributed>=2024.1", "tqdm>=4.60", "matplotlib>=3.7"],
+                    "bem": ["capytaine>=3.0,<4", "xarray>=2023.1", "netCDF4>=1.6", "tqdm>=4.60"],
                     "test": ["pytest>=7", "rosbags>=0.10", "shipmmg>=0.0.11"]},
     zip_safe=True,
     maintainer="ship_sim_ros developers",

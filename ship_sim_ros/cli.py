@@ -171,37 +171,64 @@ def _ship_speed(ship, froude: float | None, speed_mps: float | None) -> float:
     return value
 
 
-def _cmd_coefficients(args: argparse.Namespace) -> int:
-    from .io.ship_file import load_ship
+def _coefficient_rows(omega: np.ndarray, added: np.ndarray, damping: np.ndarray, dofs: range) -> list[dict]:
+    """One row per (ω, i, j) of physical size: entries that vanish by symmetry come out at round-off level."""
     from .physics.common.kinematics import DOF_NAMES
-    from .physics.hydrodynamics.strip_theory import StripTheory
 
-    omega = parse_float_list(args.omega, "--omega")
-    if np.any(omega <= 0):
-        raise CliError(f"--omega: expected positive frequencies, found {omega.min()}")
-    ship = load_ship(args.ship)
-    strip = StripTheory(ship, cache_dir=default_cache_directory())
-    speed = _ship_speed(ship, args.froude, None)
-    added, damping = strip.coefficients(omega, speed)
-    # Entries that vanish by symmetry come out at round-off level; print only those of physical size.
     scale_a = 1e-9 * np.abs(added).max()
     scale_b = 1e-9 * np.abs(damping).max()
     rows = []
     for n, w in enumerate(omega):
-        for i in range(1, 6):
-            for j in range(1, 6):
+        for i in dofs:
+            for j in dofs:
                 if abs(added[n, i, j]) > scale_a or abs(damping[n, i, j]) > scale_b:
                     rows.append({"omega": float(w), "i": i + 1, "j": j + 1, "dof_i": DOF_NAMES[i],
                                  "dof_j": DOF_NAMES[j], "added_mass": float(added[n, i, j]),
                                  "damping": float(damping[n, i, j])})
+    return rows
+
+
+def _cmd_coefficients(args: argparse.Namespace) -> int:
+    from .io.ship_file import load_ship
+
+    omega = parse_float_list(args.omega, "--omega")
+    if np.any(omega <= 0):
+        raise CliError(f"--omega: expected positive frequencies, found {omega.min()}")
+    if args.netcdf and args.source != "capytaine":
+        raise CliError("--netcdf: the NetCDF database needs --source capytaine")
+    headings_deg = parse_float_list(args.heading_deg, "--heading-deg")
+    ship = load_ship(args.ship)
+    speed = _ship_speed(ship, args.froude, None)
+    if args.source == "capytaine":
+        from .physics.hydrodynamics.panel_method import panel_method_coefficients, require_capytaine
+
+        if speed != 0.0:
+            raise CliError(f"--froude {args.froude}: the capytaine source is computed at zero speed only")
+        require_capytaine()
+        result = panel_method_coefficients(ship, omega, np.radians(headings_deg), cache_dir=default_cache_directory(),
+                                           progress=sys.stderr.isatty())
+        added, damping, dofs, title = result.added_mass, result.damping, range(0, 6), "panel-method (Capytaine)"
+        if args.netcdf:
+            from .io.bem_database import write_bem_database
+
+            write_bem_database(result, args.netcdf)
+    else:
+        from .physics.hydrodynamics.strip_theory import StripTheory
+
+        strip = StripTheory(ship, cache_dir=default_cache_directory())
+        added, damping = strip.coefficients(omega, speed)
+        dofs, title = range(1, 6), "strip-theory"
+    rows = _coefficient_rows(omega, added, damping, dofs)
     keys = ["omega", "i", "j", "dof_i", "dof_j", "added_mass", "damping"]
     if args.csv:
         _print_table(rows, keys)
     else:
-        print(f"strip-theory coefficients of {ship.name} at U = {speed:.3f} m/s (DOF 1 surge ... 6 yaw; SI units)")
+        print(f"{title} coefficients of {ship.name} at U = {speed:.3f} m/s (DOF 1 surge ... 6 yaw; SI units)")
         print(f"{'omega':>8} {'i':>2} {'j':>2} {'added_mass':>14} {'damping':>14}")
         for r in rows:
             print(f"{r['omega']:8.4f} {r['i']:2d} {r['j']:2d} {r['added_mass']:14.6e} {r['damping']:14.6e}")
+        if args.netcdf:
+            print(f"  Capytaine NetCDF database written to {args.netcdf}")
     return 0
 
 
@@ -455,10 +482,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print JSON (default CSV)")
     p.set_defaults(handler=_cmd_gz)
 
-    p = sub.add_parser("coefficients", help="strip-theory added mass and damping (Lewis forms, STF)")
+    p = sub.add_parser("coefficients", help="added mass and damping: strip theory (Lewis forms, STF) or a 3D panel "
+                       "method (Capytaine)")
     p.add_argument("ship", help="ship YAML file")
     p.add_argument("--omega", default="0.2:2.0:0.05", help="encounter frequencies, 'start:stop:step' or a list")
-    p.add_argument("--froude", type=float, default=0.0, help="Froude number of the forward speed")
+    p.add_argument("--froude", type=float, default=0.0, help="Froude number of the forward speed (strip theory)")
+    p.add_argument("--source", choices=("strip_theory", "capytaine"), default="strip_theory",
+                   help="strip_theory (default) or capytaine: the 3D panel method at zero speed (pip install .[bem])")
+    p.add_argument("--heading-deg", default="0:180:30",
+                   help="relative wave headings of the capytaine diffraction problems (180 = head seas) [deg]")
+    p.add_argument("--netcdf", default=None, metavar="OUT.nc",
+                   help="write the capytaine database as a Capytaine NetCDF file (WEC-Sim BEMIO reads it)")
     p.add_argument("--csv", action="store_true", help="print CSV")
     p.set_defaults(handler=_cmd_coefficients)
 
