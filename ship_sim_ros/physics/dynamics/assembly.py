@@ -56,7 +56,7 @@ from scipy.optimize import brentq
 
 from ..common.kinematics import initial_state
 from ..geometry.wetted_surface import WettedSurfaceIntegrator
-from ..hydrodynamics.diffraction import DiffractionForce
+from ..hydrodynamics.diffraction import DiffractionForce, strip_theory_transfer
 from ..hydrodynamics.froude_krylov import FroudeKrylovRestoring
 from ..hydrodynamics.radiation import MemoryForce, RetardationFunctions, retardation_functions
 from ..hydrodynamics.strip_theory import StripTheory
@@ -262,7 +262,7 @@ def build_wave_induced_model(ship: Ship, waves, speed: float, dt: float, blocked
         models.append(memory)
         mass = mass + retardation.added_mass_infinity
     if options.diffraction and waves.n_components:
-        models.append(DiffractionForce(strip, waves))
+        models.append(DiffractionForce(strip_theory_transfer(strip), waves))
     if options.roll_damping and ship.roll_damping is not None:
         roll_inertia = mass[3, 3]  # rigid body plus A44∞ when radiation is on
         models.append(roll_damping_force(ship, eq, speed, roll_inertia, hydrostatics))

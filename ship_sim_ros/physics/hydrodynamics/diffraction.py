@@ -24,7 +24,9 @@ irregular seas, and the linear method uses the very same ``H``.
 
 from __future__ import annotations
 
+import functools
 import math
+from typing import Protocol
 
 import numba
 import numpy as np
@@ -33,7 +35,7 @@ from ..common.vector_math import vector_cos
 from ..sea.waves import component_phase
 from .strip_theory import StripTheory
 
-__all__ = ["diffraction_transfer", "DiffractionForce"]
+__all__ = ["diffraction_transfer", "strip_theory_transfer", "DiffractionTransfer", "DiffractionForce"]
 
 _HALF_PI = 0.5 * math.pi
 
@@ -117,8 +119,23 @@ def _component_sum(kx: np.ndarray, ky: np.ndarray, omega: np.ndarray, phase: np.
     return out
 
 
+class DiffractionTransfer(Protocol):
+    """The complex diffraction transfer ``H(ω, μ)`` per unit wave amplitude, body frame at G, shape (n, 6), of
+    wave components with frequencies ``omega``, wavenumbers ``wavenumber`` and relative headings
+    ``relative_heading`` at the ship's forward ``speed`` (as :func:`diffraction_transfer` with its strip theory)."""
+
+    def __call__(self, omega: np.ndarray, wavenumber: np.ndarray, relative_heading: np.ndarray,
+                 speed: float) -> np.ndarray: ...
+
+
+def strip_theory_transfer(strip: StripTheory) -> DiffractionTransfer:
+    """The relative-motion strip-theory transfer of ``strip`` (:func:`diffraction_transfer`)."""
+    return functools.partial(diffraction_transfer, strip)
+
+
 class DiffractionForce:
-    """Force model: strip-theory diffraction loads of every wave component at the ship's position.
+    """Force model: diffraction loads of every wave component at the ship's position, from a transfer function
+    (:class:`DiffractionTransfer`: the relative-motion strip theory of :func:`strip_theory_transfer`, or another).
 
     The transfer functions depend on the relative heading and the speed; they are recomputed when the heading
     has turned by more than ``heading_tolerance`` since the last computation (manoeuvring) or the surge speed
@@ -127,8 +144,8 @@ class DiffractionForce:
 
     name = "diffraction"
 
-    def __init__(self, strip: StripTheory, waves, heading_tolerance: float = math.radians(0.5)) -> None:
-        self.strip = strip
+    def __init__(self, transfer: DiffractionTransfer, waves, heading_tolerance: float = math.radians(0.5)) -> None:
+        self.transfer = transfer
         self.waves = waves
         self.heading_tolerance = float(heading_tolerance)
         self._cached_heading: float | None = None
@@ -145,7 +162,7 @@ class DiffractionForce:
             return
         waves = self.waves
         mu = np.asarray(waves.direction) - heading
-        self._transfer = diffraction_transfer(self.strip, waves.omega, waves.k, mu, speed) * \
+        self._transfer = self.transfer(waves.omega, waves.k, mu, speed) * \
             np.asarray(waves.amplitude)[:, None]
         self._transfer_re = np.ascontiguousarray(self._transfer.real.T)
         self._transfer_im = np.ascontiguousarray(self._transfer.imag.T)
