@@ -251,10 +251,15 @@ def _cmd_rao(args: argparse.Namespace) -> int:
         raise CliError(f"--model {args.model}: the linear method has no free-surge model; use --method time")
     if args.method == "time" and definition.manoeuvring and ship.manoeuvring is None:
         raise CliError(f"--model {args.model}: ship '{ship.name}' has no manoeuvring block; use --model 3dof")
+    if args.source == "capytaine":
+        from .physics.hydrodynamics.panel_method import require_capytaine
+
+        require_capytaine()
     rows = rao_table(ship, omega, math.radians(args.heading_deg), args.amplitude_m, speed, method=args.method,
-                     model=args.model, dt=args.dt, workers=args.workers)
+                     model=args.model, dt=args.dt, workers=args.workers, source=args.source)
     keys = ["omega", "encounter_omega"] + [k for k in rows[0] if k not in ("omega", "encounter_omega")]
-    summary = {"ship": ship.name, "method": args.method, "model": args.model, "heading_deg": args.heading_deg,
+    summary = {"ship": ship.name, "method": args.method, "model": args.model,
+               "source": args.source or ship.radiation.source, "heading_deg": args.heading_deg,
                "amplitude_m": args.amplitude_m, "speed_mps": speed, "rows": rows}
     if args.json:
         print(json.dumps(summary, indent=2))
@@ -508,6 +513,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="3dof wave-induced, 5dof unified (surge held), 6dof (free surge; time method only)")
     p.add_argument("--dt", type=float, default=0.05, help="time step of the time method [s]")
     p.add_argument("--workers", type=int, default=None, help="parallel processes (default: one per core)")
+    p.add_argument("--source", choices=("strip_theory", "capytaine"), default=None,
+                   help="radiation and diffraction coefficients: strip_theory or capytaine, the 3D panel method "
+                        "(pip install .[bem]); default: the ship file's radiation.source")
     fmt = p.add_mutually_exclusive_group()
     fmt.add_argument("--csv", action="store_true", help="print CSV (the default)")
     fmt.add_argument("--json", action="store_true", help="print JSON")

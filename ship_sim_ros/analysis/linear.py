@@ -13,6 +13,12 @@ with the same ingredients as the time-domain model, so that both agree for small
   wetted mesh; ``F_D`` the strip-theory diffraction (:func:`..physics.hydrodynamics.diffraction.diffraction_transfer`);
 - roll damping a fraction ζ of critical, ``B44 = 2ζ sqrt(C44 (I44 + A44))``, 10 % by default as in the thesis
   (Koskinen 2012, §5.1), in place of the potential roll damping.
+
+With a 3D database as the ship's radiation source (``ship.radiation``; ``physics.hydrodynamics.database``), ``A``
+and ``B`` are the database's, interpolated at ω_e with strip theory's forward-speed terms
+(:func:`~ship_sim_ros.physics.hydrodynamics.database.database_coefficients`), and ``F_D`` its diffraction force
+(:class:`~ship_sim_ros.physics.hydrodynamics.database.DatabaseDiffractionTransfer`, the time domain's transfer);
+``C`` and ``F_FK`` stay the pressure integration, as in the time domain.
 """
 
 from __future__ import annotations
@@ -25,6 +31,12 @@ import numpy as np
 from ..io.cache import default_cache_directory
 from ..physics.common.kinematics import initial_state, rotation_matrix
 from ..physics.dynamics.rigid_body import Gravity
+from ..physics.hydrodynamics.database import (
+    DatabaseDiffractionTransfer,
+    HydrodynamicDatabase,
+    database_coefficients,
+    radiation_database,
+)
 from ..physics.hydrodynamics.diffraction import diffraction_transfer
 from ..physics.hydrodynamics.froude_krylov import FroudeKrylovRestoring
 from ..physics.hydrodynamics.strip_theory import StripTheory
@@ -92,24 +104,36 @@ def froude_krylov_transfer(ship: Ship, equilibrium: Equilibrium, omega: np.ndarr
 
 def linear_response(ship: Ship, omega: np.ndarray, relative_heading: float, speed: float = 0.0, *,
                     model: str = "3dof", roll_damping_ratio: float = 0.1, strip: StripTheory | None = None,
-                    equilibrium: Equilibrium | None = None) -> LinearResponse:
-    """Frequency-domain RAOs of the linear method (see the module docstring)."""
+                    equilibrium: Equilibrium | None = None,
+                    database: HydrodynamicDatabase | None = None) -> LinearResponse:
+    """Frequency-domain RAOs of the linear method (see the module docstring).
+
+    ``database``: the radiation and diffraction database to use; by default that of the ship's radiation source
+    (none for strip theory, whose ``strip`` may be given).
+    """
     if model not in MODEL_DOFS:
         raise ValueError(f"model must be one of {', '.join(MODEL_DOFS)}, found '{model}'")
     omega = np.atleast_1d(np.asarray(omega, float))
     eq = equilibrium or HydrostaticModel(ship).equilibrium()
-    strip = strip or StripTheory(ship, equilibrium=eq, cache_dir=default_cache_directory())
+    if database is None and strip is None:
+        database = radiation_database(ship, eq, default_cache_directory())
     k = wavenumber(omega, math.inf, ship.gravity)
     omega_e = encounter_frequency(omega, k, speed, relative_heading)
     w_e = np.abs(omega_e)
-    if np.any(w_e < strip.omega[0]) or np.any(w_e > strip.omega[-1]):
-        raise ValueError(f"encounter frequencies {w_e.min():.3g} to {w_e.max():.3g} rad/s fall outside the strip-"
-                         f"theory grid [{strip.omega[0]:.3g}, {strip.omega[-1]:.3g}] rad/s")
-    added_mass, damping = strip.coefficients(w_e, speed)
+    headings = np.full(omega.size, relative_heading)
+    if database is None:
+        strip = strip or StripTheory(ship, equilibrium=eq, cache_dir=default_cache_directory())
+        if np.any(w_e < strip.omega[0]) or np.any(w_e > strip.omega[-1]):
+            raise ValueError(f"encounter frequencies {w_e.min():.3g} to {w_e.max():.3g} rad/s fall outside the strip-"
+                             f"theory grid [{strip.omega[0]:.3g}, {strip.omega[-1]:.3g}] rad/s")
+        added_mass, damping = strip.coefficients(w_e, speed)
+        diffraction = diffraction_transfer(strip, omega, k, headings, speed)
+    else:
+        added_mass, damping = database_coefficients(database, w_e, speed)
+        diffraction = DatabaseDiffractionTransfer(database)(omega, k, headings, speed)
     stiffness = hydrostatic_stiffness(ship, eq)
     mass = ship.mass.mass_matrix()
-    excitation = froude_krylov_transfer(ship, eq, omega, relative_heading) + diffraction_transfer(
-        strip, omega, k, np.full(omega.size, relative_heading), speed)
+    excitation = froude_krylov_transfer(ship, eq, omega, relative_heading) + diffraction
     dofs = np.array(MODEL_DOFS[model])
     motion = np.zeros((omega.size, 6), dtype=complex)
     for i in range(omega.size):

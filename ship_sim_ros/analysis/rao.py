@@ -13,6 +13,7 @@ amplitude ζa, the mean, min, max and amplitude ``(max − min)/2`` and the non-
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 from concurrent.futures import ProcessPoolExecutor
@@ -20,7 +21,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 
 from ..physics.sea.waves import encounter_frequency
-from ..physics.vessel.ship import Ship
+from ..physics.vessel.ship import RadiationSpecification, Ship
 from .linear import linear_response
 from .response import RegularWaveResponse, regular_wave_response
 
@@ -83,12 +84,15 @@ def time_rao_rows(ship: Ship, omega: np.ndarray, relative_heading: float, amplit
 
 def rao_table(ship: Ship, omega: np.ndarray, relative_heading: float, amplitude: float, speed: float, *,
               method: str = "linear", model: str = "3dof", dt: float = 0.05,
-              workers: int | None = None) -> list[dict[str, float | bool]]:
+              workers: int | None = None, source: str | None = None) -> list[dict[str, float | bool]]:
     """The response table of ``ship-sim rao``: one row per ω with ``omega`` and ``encounter_omega`` [rad/s].
 
     ``method`` is ``linear`` or ``time``; ``model`` one of ``dynamics.assembly.MODELS`` (the linear method has no
-    free-surge model); ``dt`` and ``workers`` are those of the time method.
+    free-surge model); ``dt`` and ``workers`` are those of the time method; ``source`` replaces the ship's radiation
+    source (``strip_theory`` or ``capytaine``; ``None``: the ship file's).
     """
+    if source is not None and source != ship.radiation.source:
+        ship = dataclasses.replace(ship, radiation=RadiationSpecification(source))
     if method == "linear":
         rows = linear_rao_rows(ship, omega, relative_heading, amplitude, speed, model=model)
     elif method == "time":

@@ -33,6 +33,9 @@ Layout (every length in m, hull frame: x from the AP, z from the keel)::
       rudder: {epsilon, kappa, gamma_plus, gamma_minus, l_R, t_R, a_H, x_H, lift_gradient (optional),
                max_angle_deg, max_rate_deg_s}
     sections: lewis | close_fit        # optional, strip theory's sections (default lewis: B, T, σ only)
+    radiation:                         # optional, the source of the radiation and diffraction coefficients
+      source: strip_theory | capytaine | file   # default strip_theory; capytaine needs the bem extra
+      file: ships/box_barge.nc         # file: a Capytaine NetCDF database (relative to this file or config/)
     reference: {gm_m: 1.27, ...}       # optional published values, used by tests and reports
     notes: free text                   # optional
 
@@ -103,12 +106,14 @@ from ..physics.manoeuvring.rudder import fujii_lift_gradient
 from ..physics.vessel.hydrostatics import upright_hydrostatics
 from ..physics.vessel.manoeuvring_data import MMGHullCoefficients, PropellerParameters, RudderParameters
 from ..physics.vessel.ship import (
+    RADIATION_SOURCES,
     ROLL_DAMPING_MODES,
     SECTION_MAPPINGS,
     BilgeKeel,
     ManoeuvringParameters,
     MassProperties,
     Propeller,
+    RadiationSpecification,
     RollDampingSpecification,
     Rudder,
     Ship,
@@ -330,6 +335,29 @@ def _read_manoeuvring(node: ConfigNode, *, length: float, breadth: float, draugh
                                  lateral_force_height=lateral_height, source=source)
 
 
+def _read_radiation(node: ConfigNode, path: Path) -> RadiationSpecification:
+    """The ``radiation`` block: the source, and for ``file`` the Capytaine NetCDF database, read here."""
+    source = node.string("source", "strip_theory", choices=RADIATION_SOURCES)
+    file_value = node.string("file") if source == "file" else None
+    node.finish()
+    if source == "capytaine":
+        from ..physics.hydrodynamics.panel_method import require_capytaine
+
+        try:
+            require_capytaine()
+        except RuntimeError as exc:
+            raise node.error("source", "an installed Capytaine for the capytaine source", str(exc)) from None
+    database = None
+    if source == "file":
+        from .bem_database import read_bem_database
+
+        database_path = resolve_config_path(file_value, path)
+        if not database_path.is_file():
+            raise node.error("file", "the path of an existing Capytaine NetCDF database", file_value)
+        database = read_bem_database(database_path)
+    return RadiationSpecification(source, file_value, database)
+
+
 def _build_hull(node: ConfigNode, length: float, breadth: float, draught: float, depth: float) -> Hull:
     generator = node.string("generator", choices=HULL_GENERATORS)
     sections = node.integer("sections", 41, minimum=3, maximum=400)
@@ -460,6 +488,7 @@ def load_ship(path: str | Path) -> Ship:
                                         propellers=propellers)
 
     section_mapping = root.string("sections", "lewis", choices=SECTION_MAPPINGS)
+    radiation = _read_radiation(root.mapping("radiation"), path) if root.has("radiation") else RadiationSpecification()
     reference_node = root.mapping("reference", {})
     reference = {}
     for key in reference_node.data:
@@ -473,4 +502,5 @@ def load_ship(path: str | Path) -> Ship:
     return Ship(name=name, hull=hull, mass=mass_properties, rho=rho, length=length,
                 breadth=breadth, draught=draught, depth=depth, rudders=tuple(rudders),
                 propellers=tuple(propellers), bilge_keels=tuple(bilge_keels), reference=reference, gravity=GRAVITY,
-                roll_damping=roll_damping, manoeuvring=manoeuvring, section_mapping=section_mapping)
+                roll_damping=roll_damping, manoeuvring=manoeuvring, section_mapping=section_mapping,
+                radiation=radiation)

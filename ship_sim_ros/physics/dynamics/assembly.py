@@ -16,6 +16,12 @@ the median over the frequency grid); A∞ joins the rigid-body mass matrix. The 
 Tuck & Faltinsen enter :class:`MemoryForce` as the Munk moments of the radiated fluid's momentum, acting on the
 wave-frequency motion (its docstring, and docs/radiation.md).
 
+The ship's radiation source (``ship.radiation``) may instead be a 3D database (the panel method of Capytaine,
+computed or read from its file; ``hydrodynamics.database``): its zero-speed A(ω), B(ω) then give the kernels and
+A∞ in the same way, with the same forward-speed moments, and its diffraction force (the excitation less its
+Froude-Krylov part, interpolated in frequency and heading) drives :class:`DiffractionForce`. The nonlinear
+Froude-Krylov and restoring forces are the pressure integration whatever the source.
+
 **The unified model** (Koskinen 2012, §4.3.3, eq. 13) adds the manoeuvring model's hull and rudder forces (MMG,
 Yasukawa & Yoshimura 2015; ``manoeuvring.hull_forces``, ``manoeuvring.rudder``) in sway, roll and yaw, and with free
 surge the hull resistance and the propeller thrust. The models (:data:`MODELS`):
@@ -56,6 +62,12 @@ from scipy.optimize import brentq
 
 from ..common.kinematics import initial_state
 from ..geometry.wetted_surface import WettedSurfaceIntegrator
+from ..hydrodynamics.database import (
+    DatabaseDiffractionTransfer,
+    HydrodynamicDatabase,
+    database_retardation,
+    radiation_database,
+)
 from ..hydrodynamics.diffraction import DiffractionForce, strip_theory_transfer
 from ..hydrodynamics.froude_krylov import FroudeKrylovRestoring
 from ..hydrodynamics.radiation import MemoryForce, RetardationFunctions, retardation_functions
@@ -125,6 +137,7 @@ class WaveInducedModel:
     strip: StripTheory | None = None
     retardation: RetardationFunctions | None = None
     manoeuvring: ManoeuvringForces | None = None
+    database: HydrodynamicDatabase | None = None
     extra: dict = field(default_factory=dict)
 
     @property
@@ -191,10 +204,11 @@ def zero_speed_retardation(strip: StripTheory) -> RetardationFunctions:
     return retardation_functions(strip.omega, added_mass, damping)
 
 
-def wave_frequency_corner(strip: StripTheory) -> float:
+def wave_frequency_corner(source: StripTheory | HydrodynamicDatabase) -> float:
     """Corner of the wave-frequency filter of the speed moments: :data:`WAVE_FREQUENCY_CORNER_FRACTION` of the
-    lowest tabulated frequency (below the strip-theory grid the coefficients, and the linear method, are undefined)."""
-    return WAVE_FREQUENCY_CORNER_FRACTION * float(strip.omega[0])
+    lowest tabulated frequency of strip theory or of a database (below the grid the coefficients, and the linear
+    method, are undefined)."""
+    return WAVE_FREQUENCY_CORNER_FRACTION * float(source.omega[0])
 
 
 _MANOEUVRING_BLOCK = np.ix_([1, 5], [1, 5])
@@ -243,7 +257,7 @@ def build_wave_induced_model(ship: Ship, waves, speed: float, dt: float, blocked
 
     ``manoeuvring`` adds the MMG hull and rudder forces (and, with ``free_surge``, the resistance and the
     propeller); see the module docstring for the added mass and the steady speed terms. ``cache_dir`` is the
-    strip-theory section tables' disk cache (``None``: none).
+    disk cache of the strip-theory section tables and of a computed panel database (``None``: none).
     """
     options = options or ModelOptions()
     surface = WettedSurfaceIntegrator(ship.body_mesh())
@@ -252,17 +266,20 @@ def build_wave_induced_model(ship: Ship, waves, speed: float, dt: float, blocked
     models: list[ForceModel] = [FroudeKrylovRestoring(surface, waves, ship.rho),
                                 Gravity(ship.mass.mass, ship.gravity)]
     mass = ship.mass.mass_matrix()
-    strip = retardation = None
+    strip = retardation = database = None
     if options.radiation or options.diffraction:
-        strip = StripTheory(ship, equilibrium=eq, cache_dir=cache_dir)
+        database = radiation_database(ship, eq, cache_dir)
+        if database is None:
+            strip = StripTheory(ship, equilibrium=eq, cache_dir=cache_dir)
     if options.radiation:
-        retardation = zero_speed_retardation(strip)
+        retardation = zero_speed_retardation(strip) if database is None else database_retardation(database)
         memory = MemoryForce(retardation, dt, forward_speed=speed, equilibrium_pitch=eq.pitch,
-                             corner=wave_frequency_corner(strip))
+                             corner=wave_frequency_corner(strip if database is None else database))
         models.append(memory)
         mass = mass + retardation.added_mass_infinity
     if options.diffraction and waves.n_components:
-        models.append(DiffractionForce(strip_theory_transfer(strip), waves))
+        transfer = strip_theory_transfer(strip) if database is None else DatabaseDiffractionTransfer(database)
+        models.append(DiffractionForce(transfer, waves))
     if options.roll_damping and ship.roll_damping is not None:
         roll_inertia = mass[3, 3]  # rigid body plus A44∞ when radiation is on
         models.append(roll_damping_force(ship, eq, speed, roll_inertia, hydrostatics))
@@ -280,4 +297,4 @@ def build_wave_induced_model(ship: Ship, waves, speed: float, dt: float, blocked
             mass = mass + hull_added
     models.extend(extra_models)
     dynamics = ShipDynamics(mass, ship.mass.mass, ship.mass.mass_matrix()[3:, 3:], models, blocked_dofs=blocked_dofs)
-    return WaveInducedModel(dynamics, eq, strip, retardation, mmg)
+    return WaveInducedModel(dynamics, eq, strip, retardation, mmg, database=database)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -22,7 +23,7 @@ from .manoeuvring_data import (
 )
 
 __all__ = ["MassProperties", "Rudder", "Propeller", "BilgeKeel", "ROLL_DAMPING_MODES", "RollDampingSpecification",
-           "ManoeuvringParameters", "SECTION_MAPPINGS", "Ship"]
+           "ManoeuvringParameters", "SECTION_MAPPINGS", "RADIATION_SOURCES", "RadiationSpecification", "Ship"]
 
 
 @dataclass(frozen=True)
@@ -156,6 +157,38 @@ SECTION_MAPPINGS = ("lewis", "close_fit")
 """How strip theory maps the ship's sections: Lewis forms (B, T, σ) or the close-fit mapping of the offsets."""
 
 
+RADIATION_SOURCES = ("strip_theory", "capytaine", "file")
+"""Where the radiation and diffraction coefficients come from (:class:`RadiationSpecification`)."""
+
+
+@dataclass(frozen=True)
+class RadiationSpecification:
+    """The source of the radiation coefficients (A(ω), B(ω), A∞) and of the diffraction force.
+
+    Sources (:data:`RADIATION_SOURCES`; ``physics.hydrodynamics.database`` turns them into a database):
+        ``"strip_theory"``: Salvesen, Tuck & Faltinsen (1970) on the ship's sections (the default);
+        ``"capytaine"``: the 3D panel method of the hull at zero speed, computed (and cached) when a model is built
+            (the optional ``bem`` extra);
+        ``"file"``: a Capytaine NetCDF database, read by ``io.ship_file`` into ``database``.
+
+    Attributes:
+        source: one of :data:`RADIATION_SOURCES`.
+        file: the NetCDF file of the ``"file"`` source, as the ship file names it (``None`` otherwise).
+        database: a database already at hand (a ``HydrodynamicDatabase`` of ``physics.hydrodynamics.database``:
+            the file's content, or a panel result computed elsewhere); ``None``: built from ``source``.
+    """
+
+    source: str = "strip_theory"
+    file: str | None = None
+    database: Any = field(default=None, compare=False, repr=False)
+
+    def __post_init__(self) -> None:
+        if self.source not in RADIATION_SOURCES:
+            raise ValueError(f"radiation source must be one of {', '.join(RADIATION_SOURCES)}, found {self.source!r}")
+        if self.source == "file" and self.file is None and self.database is None:
+            raise ValueError("the radiation source 'file' needs a file (or its database)")
+
+
 @dataclass(frozen=True)
 class Ship:
     """Everything the physics needs to know about one ship."""
@@ -179,6 +212,8 @@ class Ship:
     """The MMG hull, propeller and rudder model (``None``: the ship has none, so only the 3dof model runs)."""
     section_mapping: str = "lewis"
     """The sections of strip theory, one of :data:`SECTION_MAPPINGS` (``physics.hydrodynamics.strip_theory``)."""
+    radiation: RadiationSpecification = field(default_factory=RadiationSpecification)
+    """The source of the radiation coefficients and the diffraction force (default: strip theory)."""
 
     def __post_init__(self) -> None:
         if self.section_mapping not in SECTION_MAPPINGS:
