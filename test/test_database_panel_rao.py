@@ -73,14 +73,50 @@ def test_time_domain_with_the_panel_database_reproduces_its_linear_heave_in_beam
         assert time["heave"] == pytest.approx(abs(_database_rao(result, index, 1)[0]), rel=0.03)
 
 
-@pytest.mark.xfail(strict=True, reason="beam-sea roll with sway held comes out about twice the linear RAO in the "
-                   "time domain, with strip theory as well as with the panel database (not the database's doing)")
+def _forced_roll_amplitude(ship: Ship, omega: float, duration: float = 400.0, settle: float = 100.0) -> float:
+    """The beam-sea roll amplitude at the wave frequency, by least squares on cos, sin at ω and at the free roll.
+
+    Without viscous damping a box's free roll, started by the waves' onset, decays over hours (its radiation
+    damping is small); the run then beats between the forced roll at ω and the free one at ω_φ, and its peaks are
+    about twice the forced amplitude, which is what regular_wave_response's block convergence reports. Fitting
+    both frequencies over several beat periods separates them.
+    """
+    from ship_sim_ros.analysis.response import regular_wave_simulation
+
+    simulation, eq = regular_wave_simulation(ship, omega, math.radians(90.0), 0.01, 0.0,
+                                             blocked_dofs=dof_indices(("surge", "sway", "yaw")), dt=0.05,
+                                             options=ModelOptions(roll_damping=False))
+    result = simulation.run(duration)
+    keep = result.times >= settle
+    t, roll = result.times[keep], result.states[keep, 3] - eq.roll
+    roll = roll - roll.mean()
+    frequencies = 2.0 * math.pi * np.fft.rfftfreq(t.size, t[1] - t[0])
+    spectrum = np.abs(np.fft.rfft(roll))
+    away = np.abs(frequencies - omega) > 0.05  # the free roll: the largest peak away from the forcing
+    free = frequencies[np.argmax(np.where(away, spectrum, 0.0))]
+    basis = np.column_stack([np.cos(omega * t), np.sin(omega * t), np.cos(free * t), np.sin(free * t)])
+    coefficients, *_ = np.linalg.lstsq(basis, roll, rcond=None)
+    return float(math.hypot(coefficients[0], coefficients[1]) / 0.01)
+
+
 def test_time_domain_with_the_panel_database_reproduces_its_linear_roll_in_beam_seas(panel_box):
+    """The forced part of the roll (the free roll the onset starts is separated: see _forced_roll_amplitude),
+    above the roll resonance (ω_φ ≈ 0.80 rad/s): 1.18 and 1.45 rad/s."""
     ship, result = panel_box
-    index = 8
+    for index in (8, 10):
+        w = result.omega[index]
+        assert _forced_roll_amplitude(ship, w) == pytest.approx(abs(_database_rao(result, index, 1)[1]), rel=0.03)
+
+
+@pytest.mark.xfail(strict=True, reason="near the roll resonance the time domain's forced roll is 10 % above the "
+                   "database's linear RAO at 0.91 rad/s (38 % at 0.77): the box's GM is 0.67 m and Capytaine's C44 is "
+                   "12 % below the exact ρg∇GM of our pressure integration, so the two resonances differ; with our "
+                   "C44 in the linear solution the time domain is 7 % below it instead. Not resolved.")
+def test_time_domain_with_the_panel_database_reproduces_its_linear_roll_near_the_roll_resonance(panel_box):
+    ship, result = panel_box
+    index = 6  # ω = 0.91 rad/s
     w = result.omega[index]
-    time = _time_domain(ship, w, 90.0)
-    assert time["roll"] == pytest.approx(abs(_database_rao(result, index, 1)[1]) / (w**2 / ship.gravity), rel=0.03)
+    assert _forced_roll_amplitude(ship, w) == pytest.approx(abs(_database_rao(result, index, 1)[1]), rel=0.03)
 
 
 def test_diffraction_transfer_interpolates_the_database_and_mirrors_the_missing_headings(panel_box):
