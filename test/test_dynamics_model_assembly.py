@@ -3,6 +3,7 @@ and the optional force-model hooks that the simulation recognises by their proto
 
 import dataclasses
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -94,3 +95,29 @@ def test_the_simulation_calls_the_declared_hooks_only():
     simulation.step()
     assert recording.calls == ["reset", "before_step", "advance", "before_step", "advance"]
     assert math.isfinite(simulation.state.sum())
+
+
+def test_the_ship_chooses_strip_theorys_diffraction(box_barge, tmp_path):
+    """``diffraction: haskind`` in the ship file gives the Haskind (STF) transfer; the default is the thesis's."""
+    from ship_sim_ros.io.config import ConfigError
+    from ship_sim_ros.io.ship_file import load_ship
+    from ship_sim_ros.physics.hydrodynamics.diffraction import DiffractionForce, HaskindTransfer
+
+    waves = WaveField.regular(0.5, 0.8, math.pi / 2)
+    no_memory = ModelOptions(radiation=False, roll_damping=False)
+
+    def transfer(ship):
+        model = build_model(ship, waves, 0.0, 0.05, "3dof", no_memory)
+        return next(m for m in model.dynamics.force_models if isinstance(m, DiffractionForce)).transfer
+
+    assert not isinstance(transfer(box_barge), HaskindTransfer)
+    assert isinstance(transfer(dataclasses.replace(box_barge, diffraction_method="haskind")), HaskindTransfer)
+    source = (Path(__file__).resolve().parents[1] / "config" / "ships" / "box_barge.yaml").read_text()
+    for value, loads in (("haskind", True), ("potential", False)):
+        path = tmp_path / f"{value}.yaml"
+        path.write_text(source + f"\ndiffraction: {value}\n")
+        if loads:
+            assert load_ship(path).diffraction_method == "haskind"
+        else:
+            with pytest.raises(ConfigError, match=r"diffraction: expected one of relative_motion, haskind"):
+                load_ship(path)

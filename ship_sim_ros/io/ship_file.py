@@ -33,6 +33,7 @@ Layout (every length in m, hull frame: x from the AP, z from the keel)::
       rudder: {epsilon, kappa, gamma_plus, gamma_minus, l_R, t_R, a_H, x_H, lift_gradient (optional),
                max_angle_deg, max_rate_deg_s}
     sections: lewis | close_fit        # optional, strip theory's sections (default lewis: B, T, σ only)
+    diffraction: relative_motion | haskind  # optional, strip theory's diffraction (default: the thesis's)
     radiation:                         # optional, the source of the radiation and diffraction coefficients
       source: strip_theory | capytaine | file   # default strip_theory; capytaine needs the bem extra
       file: ships/box_barge.nc         # file: a Capytaine NetCDF database (relative to this file or config/)
@@ -106,6 +107,7 @@ from ..physics.manoeuvring.rudder import fujii_lift_gradient
 from ..physics.vessel.hydrostatics import upright_hydrostatics
 from ..physics.vessel.manoeuvring_data import MMGHullCoefficients, PropellerParameters, RudderParameters
 from ..physics.vessel.ship import (
+    DIFFRACTION_METHODS,
     RADIATION_SOURCES,
     ROLL_DAMPING_MODES,
     SECTION_MAPPINGS,
@@ -488,6 +490,7 @@ def load_ship(path: str | Path) -> Ship:
                                         propellers=propellers)
 
     section_mapping = root.string("sections", "lewis", choices=SECTION_MAPPINGS)
+    diffraction_method = root.string("diffraction", "relative_motion", choices=DIFFRACTION_METHODS)
     radiation = _read_radiation(root.mapping("radiation"), path) if root.has("radiation") else RadiationSpecification()
     reference_node = root.mapping("reference", {})
     reference = {}
@@ -503,4 +506,4 @@ def load_ship(path: str | Path) -> Ship:
                 breadth=breadth, draught=draught, depth=depth, rudders=tuple(rudders),
                 propellers=tuple(propellers), bilge_keels=tuple(bilge_keels), reference=reference, gravity=GRAVITY,
                 roll_damping=roll_damping, manoeuvring=manoeuvring, section_mapping=section_mapping,
-                radiation=radiation)
+                diffraction_method=diffraction_method, radiation=radiation)

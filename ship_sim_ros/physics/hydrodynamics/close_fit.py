@@ -45,7 +45,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..common.constants import GRAVITY, RHO_SEAWATER
 from ..geometry.hull import Hull
 from .lewis_forms import InfiniteFrequencyAddedMass, LewisCoefficients, lewis_coefficients
-from .sections import SectionCoefficients, mapped_section_coefficients
+from .sections import SectionCoefficients, SectionPotentials, mapped_section_coefficients, mapped_section_potentials
 
 __all__ = [
     "DEFAULT_CLOSE_FIT_TERMS",
@@ -58,6 +58,7 @@ __all__ = [
     "close_fit_mapping_of_hull",
     "close_fit_infinite_frequency_added_mass",
     "close_fit_section_coefficients",
+    "close_fit_section_potentials",
 ]
 
 _Array = NDArray[np.float64]
@@ -352,3 +353,15 @@ def close_fit_section_coefficients(mapping: ConformalMapping, omega: ArrayLike, 
                                          gravity=gravity, n_multipoles=n_multipoles, max_multipoles=max_multipoles,
                                          residual_tolerance=residual_tolerance, n_points=n_points)
     return replace(result, mapping=mapping)
+
+
+def close_fit_section_potentials(mapping: ConformalMapping, omega: ArrayLike, *, n_theta: int = 64,
+                                 gravity: float = GRAVITY, **solver) -> SectionPotentials:
+    """The radiation potentials on the contours of close-fit sections
+    (:func:`~.sections.mapped_section_potentials`, the solution of :func:`close_fit_section_coefficients`;
+    ``solver``: its multipole settings)."""
+    coef = np.asarray(mapping.coefficients, float)
+    higher = coef[:, 2:] if coef.shape[1] > 2 and np.any(coef[:, 2:] != 0.0) else None
+    return mapped_section_potentials(mapping.scale, coef[:, 0], coef[:, 1], higher, mapping.degenerate,
+                                     mapping.breadth, mapping.draught, omega, n_theta=n_theta, gravity=gravity,
+                                     **solver)

@@ -32,10 +32,15 @@ import numba
 import numpy as np
 
 from ..common.vector_math import vector_cos
+from ..geometry.hull import Hull
 from ..sea.waves import component_phase
+from .close_fit import close_fit_mapping_of_hull, close_fit_section_potentials
+from .lewis_forms import lewis_coefficients
+from .sections import SectionPotentials, lewis_section_potentials
 from .strip_theory import StripTheory
 
-__all__ = ["diffraction_transfer", "strip_theory_transfer", "DiffractionTransfer", "DiffractionForce"]
+__all__ = ["diffraction_transfer", "strip_theory_transfer", "haskind_transfer", "HaskindTransfer",
+           "DiffractionTransfer", "DiffractionForce"]
 
 _HALF_PI = 0.5 * math.pi
 
@@ -131,6 +136,134 @@ class DiffractionTransfer(Protocol):
 def strip_theory_transfer(strip: StripTheory) -> DiffractionTransfer:
     """The relative-motion strip-theory transfer of ``strip`` (:func:`diffraction_transfer`)."""
     return functools.partial(diffraction_transfer, strip)
+
+
+def _strip_section_potentials(strip: StripTheory, n_theta: int) -> SectionPotentials:
+    """Radiation potentials of the strip theory's sections on its frequency grid, by the same section mapping
+    (Lewis forms, or close-fit sections of ``ship.section_mapping = "close_fit"``) as its coefficient tables."""
+    ship, geo = strip.ship, strip.geometry
+    live = (geo.breadth > 1e-6 * ship.breadth) & (geo.draught > 1e-6 * ship.draught)
+    if ship.section_mapping == "close_fit":
+        hull = ship.hull
+        live_hull = Hull(hull.stations[live], hull.half_breadths[live], hull.heights[live])
+        mapping = close_fit_mapping_of_hull(live_hull, strip.waterline_heights[live])
+        live_potentials = close_fit_section_potentials(mapping, strip.omega, n_theta=n_theta, gravity=ship.gravity)
+    else:
+        lewis = lewis_coefficients(geo.breadth[live], geo.draught[live], geo.area_coefficient[live])
+        live_potentials = lewis_section_potentials(lewis, strip.omega, n_theta=n_theta, gravity=ship.gravity)
+    fields = {}
+    for name in ("y", "z", "dy", "dz", "sway", "heave", "roll"):
+        value = getattr(live_potentials, name)
+        full = np.zeros((geo.x.size, *value.shape[1:]), dtype=value.dtype)
+        full[live] = value
+        fields[name] = full
+    return SectionPotentials(live_potentials.omega, live_potentials.theta, live_potentials.weights, **fields)
+
+
+class HaskindTransfer:
+    """The Salvesen-Tuck-Faltinsen strip-theory diffraction through the Haskind relation (a
+    :class:`DiffractionTransfer`).
+
+    Salvesen, Tuck & Faltinsen (1970, "Ship motions and sea loads", Trans. SNAME 78, eqs. 36-37; also Faltinsen
+    1990, "Sea loads on ships and offshore structures", §5.3, and Journée & Adegeest 2003, SEAWAY theory manual,
+    "STF method"): per unit length, the diffraction load of a section equals the incident wave's normal velocity
+    integrated against the section's 2D radiation potential ``φ_j`` (Haskind 1957; the Green identity with the
+    body condition ``∂(φ_0 + φ_D)/∂n = 0``),
+
+        h_j(x) = iω_e ρ ∮_C φ_j ∂φ_0/∂n dl
+               = ρ ω_e ω e^(i k x cos μ) ∮_C φ_j (n_z + i sin μ n_y) e^(k z) e^(i k y sin μ) dl,
+
+    with the incident potential ``φ_0 = −(i g/ω) e^(kz) e^(ik(x cos μ + y sin μ))`` of the elevation
+    ``ζ = Re[e^(i(k x cos μ + k y sin μ − ω_e t))]`` (deep water, ``gk = ω²``; the x-component of the normal
+    neglected, as in slender-body theory), ``n`` out of the hull into the water, ``φ_j`` per unit velocity at the
+    encounter frequency (:func:`~.sections.mapped_section_potentials`), ``j = 2, 3, 4`` (sway, heave, roll about
+    G: ``φ_4 = φ_4^O + z_G φ_2``). Along the hull (STF eq. 37, their U/(iω) terms with our time factor
+    ``e^(−iω_e t)``, which makes them ``+iU/ω_e``):
+
+        F_2 = ∫ h_2 dx,   F_3 = ∫ h_3 dx,   F_4 = ∫ h_4 dx,
+        F_5 = −∫ (x + iU/ω_e) h_3 dx,   F_6 = ∫ (x + iU/ω_e) h_2 dx.
+
+    The speed terms come from Tuck's theorem on the ``−U ∂/∂x`` part of the pressure (the m_j terms of the
+    uniform flow, ``m_5 = U n_3``, ``m_6 = −U n_2``); they are the diffraction counterparts of STF's ``U A33``
+    and ``U B33/ω²`` in ``B53``, ``A53``. In long waves ``∮ φ_3 n_z dl → −(a33 + i b33/ω_e)/ρ`` and the heave
+    load becomes the relative-motion form ``(−iω_e a33 + b33) w`` of :func:`diffraction_transfer`. For
+    ``ω_e < 0`` the potential of the time factor ``e^(+i|ω_e| t)`` is the conjugate of that at ``|ω_e|``.
+
+    The potentials are tabulated on the strip theory's frequency grid when first needed (linear interpolation
+    between grid points, clipped at its ends as the coefficients are).
+
+    Args:
+        strip: the ship's strip theory (its sections, mapping, frequency grid and roll reference).
+        n_theta: Gauss-Legendre points on each half contour.
+    """
+
+    def __init__(self, strip: StripTheory, n_theta: int = 48) -> None:
+        self.strip = strip
+        self.n_theta = int(n_theta)
+        self._potentials: SectionPotentials | None = None
+
+    @property
+    def potentials(self) -> SectionPotentials:
+        """The sections' radiation potentials on the frequency grid (sway, heave, and roll about G)."""
+        if self._potentials is None:
+            table = _strip_section_potentials(self.strip, self.n_theta)
+            z_g = self.strip.tables.waterline_height_of_g
+            roll_about_g = table.roll + z_g * table.sway  # n_4 = y n_z − (z − z_G) n_y
+            self._potentials = SectionPotentials(table.omega, table.theta, table.weights, table.y, table.z, table.dy,
+                                                 table.dz, table.sway, table.heave, roll_about_g)
+        return self._potentials
+
+    def _interpolated(self, name: str, omega_e: np.ndarray) -> np.ndarray:
+        """Potentials (components, sections, points) at ``|ω_e|``, conjugated where ω_e < 0."""
+        table = self.potentials
+        grid = table.omega
+        w = np.clip(np.abs(omega_e), grid[0], grid[-1])
+        position = np.interp(w, grid, np.arange(grid.size))
+        low = np.minimum(position.astype(int), grid.size - 2)
+        frac = (position - low)[:, None, None]
+        values = getattr(table, name)
+        out = values[:, low].transpose(1, 0, 2) * (1.0 - frac) + values[:, low + 1].transpose(1, 0, 2) * frac
+        return np.where((omega_e < 0.0)[:, None, None], np.conj(out), out)
+
+    def __call__(self, omega: np.ndarray, wavenumber: np.ndarray, relative_heading: np.ndarray,
+                 speed: float) -> np.ndarray:
+        """Complex diffraction load per unit wave amplitude, (N, 6), body frame about G (class docstring)."""
+        omega = np.atleast_1d(np.asarray(omega, float))
+        k = np.atleast_1d(np.asarray(wavenumber, float))
+        mu = np.atleast_1d(np.asarray(relative_heading, float))
+        u = float(speed)
+        table = self.potentials
+        x = self.strip.geometry.x
+        omega_e = omega - k * u * np.cos(mu)
+        sin_mu = np.sin(mu)[:, None, None]
+        kk = k[:, None, None]
+        # Port half (y, z) with n dl = (dz, −dy) dθ; the starboard half is its mirror (−y, z), n_y → −n_y.
+        ny_dl = (table.dz * table.weights)[None]
+        nz_dl = (-table.dy * table.weights)[None]
+        depth = np.exp(kk * table.z[None])
+        across = np.exp(1j * kk * table.y[None] * sin_mu)
+        port = depth * (nz_dl + 1j * sin_mu * ny_dl) * across
+        starboard = depth * (nz_dl - 1j * sin_mu * ny_dl) * np.conj(across)
+        prefactor = self.strip.ship.rho * omega[:, None] * np.exp(1j * k[:, None] * x[None, :] * np.cos(mu)[:, None])
+        sectional = {}
+        for name, mirror in (("sway", -1.0), ("heave", 1.0), ("roll", -1.0)):
+            phi = self._interpolated(name, omega_e)
+            sectional[name] = prefactor * np.sum(phi * (port + mirror * starboard), axis=-1)  # h_j / ω_e
+        h2, h3, h4 = (omega_e[:, None] * sectional[name] for name in ("sway", "heave", "roll"))
+        out = np.zeros((omega.size, 6), dtype=complex)
+        out[:, 1] = np.trapezoid(h2, x, axis=1)
+        out[:, 2] = np.trapezoid(h3, x, axis=1)
+        out[:, 3] = np.trapezoid(h4, x, axis=1)
+        # (x + iU/ω_e) h_j = (x ω_e + iU) h_j/ω_e: finite as ω_e → 0.
+        lever = x[None, :] * omega_e[:, None] + 1j * u
+        out[:, 4] = -np.trapezoid(lever * sectional["heave"], x, axis=1)
+        out[:, 5] = np.trapezoid(lever * sectional["sway"], x, axis=1)
+        return out
+
+
+def haskind_transfer(strip: StripTheory) -> DiffractionTransfer:
+    """The Salvesen-Tuck-Faltinsen (Haskind) strip-theory transfer of ``strip`` (:class:`HaskindTransfer`)."""
+    return HaskindTransfer(strip)
 
 
 class DiffractionForce:

@@ -116,6 +116,9 @@ __all__ = [
     "lewis_section_coefficients",
     "mapped_section_coefficients",
     "transfer_roll_reference",
+    "SectionPotentials",
+    "mapped_section_potentials",
+    "lewis_section_potentials",
 ]
 
 _Array = NDArray[np.float64]
@@ -288,6 +291,7 @@ class _ModeResult:
     strength: list[_CArray]  # per body shape: wave-singularity strength s per unit velocity, (P,)
     force: list[list[_CArray]]  # [shape][functional]: L[Φ̃] per unit velocity, (P,)
     residual: _Array  # (P,): largest relative least-squares residual of the shapes
+    multipoles: list[_CArray] | None = None  # per body shape: multipole strengths P_m, (P, N)
 
 
 class _SourceCache:
@@ -386,7 +390,8 @@ def _solve_pairs(a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Array
     shape_gg = [np.einsum("sj,sj->s", g * weights, g) for g in shapes]
 
     def solve_chunk(sec: NDArray[np.intp], kbar: _Array,
-                    e1: tuple[_CArray, _CArray] | None) -> tuple[list[_CArray], list[list[_CArray]], _Array]:
+                    e1: tuple[_CArray, _CArray] | None) -> tuple[list[_CArray], list[list[_CArray]], _Array,
+                                                                  list[_CArray]]:
         # Wave singularity and its regular partner on the points (z = X + iY) and at the waterline.
         kv = kbar[:, None]
         zc = (x + 1j * y)[sec]
@@ -421,7 +426,7 @@ def _solve_pairs(a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Array
         coef_c = coef[..., 0] + 1j * coef[..., 1]
         cc = np.sum(np.abs(wave_psi) ** 2 * weights, axis=1) - np.einsum("pm,pm->p", np.conj(proj_c), coef_c).real
         wave_load = [np.einsum("pj,pj->p", wave_phi, (ell * weights)[sec]) for ell in ells]
-        strength, force = [], []
+        strength, force, multipoles = [], [], []
         residual = np.zeros(kbar.shape)
         for ib, g in enumerate(shapes):
             coef_g = coef[..., 2 + ib]
@@ -443,7 +448,8 @@ def _solve_pairs(a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Array
                 loads.append(s * wave_load[i] + np.einsum("pm,pm->p", strengths, lm))
             strength.append(s)
             force.append(loads)
-        return strength, force, residual
+            multipoles.append(strengths)
+        return strength, force, residual, multipoles
 
     # Pairs are solved in chunks that keep the (pairs, points, multipoles) arrays to a few tens of MB.
     n_pairs = kbar.shape[0]
@@ -456,7 +462,8 @@ def _solve_pairs(a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Array
     strength = [np.concatenate([p[0][i] for p in parts]) for i in range(n_shapes)]
     force = [[np.concatenate([p[1][i][k] for p in parts]) for k in range(len(ells))] for i in range(n_shapes)]
     residual = np.concatenate([p[2] for p in parts])
-    return _ModeResult(strength, force, residual)
+    multipoles = [np.concatenate([p[3][i] for p in parts]) for i in range(n_shapes)]
+    return _ModeResult(strength, force, residual, multipoles)
 
 
 def _multipole_ladder(n_multipoles: int, max_multipoles: int) -> list[int]:
@@ -469,13 +476,17 @@ def _multipole_ladder(n_multipoles: int, max_multipoles: int) -> list[int]:
 
 def _solve_adaptive(a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Array, ladder: list[int],
                     start: NDArray[np.intp], n_points: int | None, tolerance: float, antisymmetric: bool,
-                    cache: _SourceCache, higher: _Array | None = None) -> tuple[_ModeResult, NDArray[np.int_]]:
+                    cache: _SourceCache, higher: _Array | None = None,
+                    keep_multipoles: bool = False) -> tuple[_ModeResult, NDArray[np.int_]]:
     """Solve each pair from its starting level of the ladder on, re-solving it with the next level while its
     boundary-condition residual exceeds ``tolerance``. Returns the merged result and the count used per pair.
-    The default number of points, ``max(24, 2N)``, grows by 4 per close-fit term beyond a3 (``higher``)."""
+    The default number of points, ``max(24, 2N)``, grows by 4 per close-fit term beyond a3 (``higher``). With
+    ``keep_multipoles`` the multipole strengths are kept too, zero-padded to the last level of the ladder."""
     extra = 0 if higher is None else 4 * higher.shape[1]
     n_pairs = kbar.shape[0]
     n_shapes = 2 if antisymmetric else 1
+    multipoles = [np.zeros((n_pairs, ladder[-1]), dtype=complex) for _ in range(n_shapes)] if keep_multipoles \
+        else None
     strength = [np.zeros(n_pairs, dtype=complex) for _ in range(n_shapes)]
     force = [[np.zeros(n_pairs, dtype=complex) for _ in range(n_shapes)] for _ in range(n_shapes)]
     residual = np.zeros(n_pairs)
@@ -492,11 +503,14 @@ def _solve_adaptive(a1_s: _Array, a3_s: _Array, sec: NDArray[np.intp], kbar: _Ar
             strength[i][active] = sub.strength[i]
             for k in range(n_shapes):
                 force[i][k][active] = sub.force[i][k]
+            if multipoles is not None:
+                multipoles[i][active] = 0.0
+                multipoles[i][active, :n] = sub.multipoles[i]
         residual[active] = sub.residual
         used[active] = n
         failing[:] = False
         failing[active] = sub.residual > tolerance
-    return _ModeResult(strength, force, residual), used
+    return _ModeResult(strength, force, residual, multipoles), used
 
 
 def lewis_section_coefficients(lewis: LewisCoefficients, omega: ArrayLike, *, rho: float = RHO_SEAWATER,
@@ -569,42 +583,16 @@ def mapped_section_coefficients(scale: ArrayLike, a1: ArrayLike, a3: ArrayLike, 
         omega, rho, gravity, n_multipoles, max_multipoles, residual_tolerance, n_points: see
             :func:`lewis_section_coefficients`.
     """
-    om = np.atleast_1d(np.asarray(omega, dtype=float)).ravel()
-    if not np.all(np.isfinite(om)) or np.any(om <= 0.0):
-        raise ValueError("frequencies must be positive and finite (the 2D heave added mass diverges as ω → 0)")
-    if n_multipoles < 1 or max_multipoles < n_multipoles:
-        raise ValueError("need 1 <= n_multipoles <= max_multipoles")
-    if n_points is not None and n_points <= max_multipoles:
-        raise ValueError("n_points must exceed max_multipoles")
-    scale_all = np.asarray(scale, dtype=float)
-    n_sec, n_om = scale_all.shape[0], om.shape[0]
+    om, n_sec, n_om, solution = _solve_sections(scale, a1, a3, higher, degenerate, breadth, draught, omega,
+                                                gravity, n_multipoles, max_multipoles, residual_tolerance, n_points)
     names = ("a22", "b22", "a33", "b33", "a44", "b44", "a24", "b24", "ah", "as", "ar", "dh", "ds", "dr", "dc",
              "resh", "resa")
     out = {name: np.zeros((n_sec, n_om)) for name in names}
     used_h = np.zeros((n_sec, n_om), dtype=int)
     used_a = np.zeros((n_sec, n_om), dtype=int)
-    valid = np.flatnonzero(~np.asarray(degenerate))
-    if valid.size:
-        m_s = scale_all[valid]
-        a1_s = np.asarray(a1, dtype=float)[valid]
-        a3_s = np.asarray(a3, dtype=float)[valid]
-        higher_s = None
-        if higher is not None and np.shape(higher)[1] > 0:
-            higher_s = np.asarray(higher, dtype=float).reshape(n_sec, -1)[valid]
-        sec = np.repeat(np.arange(valid.size), n_om)
-        om_p = np.tile(om, valid.size)
-        kbar = om_p**2 / gravity * m_s[sec]
-        ladder = _multipole_ladder(n_multipoles, max_multipoles)
-        # Near-cusp forms start higher: N ≥ 2.4·max(H0, 1/H0) keeps flat and narrow forms within ~0.3 %.
-        h0 = np.asarray(breadth, dtype=float)[valid] / (2.0 * np.asarray(draught, dtype=float)[valid])
-        need = 2.4 * np.maximum(h0, 1.0 / h0)
-        start_s = np.minimum(np.searchsorted(np.asarray(ladder, dtype=float), need - 1e-9), len(ladder) - 1)
-        start = start_s[sec]
-        cache = _SourceCache(a1_s, a3_s, sec, kbar, higher_s)
-        heave, nh = _solve_adaptive(a1_s, a3_s, sec, kbar, ladder, start, n_points, residual_tolerance, False, cache,
-                                    higher_s)
-        anti, na = _solve_adaptive(a1_s, a3_s, sec, kbar, ladder, start, n_points, residual_tolerance, True, cache,
-                                   higher_s)
+    if solution is not None:
+        valid, m_s, sec, om_p, kbar = solution.valid, solution.scale, solution.sec, solution.omega, solution.kbar
+        heave, anti, nh, na = solution.heave, solution.anti, solution.used_heave, solution.used_anti
         res = _coefficients(heave, anti, m_s[sec], om_p, kbar, rho)
         # Difference of the pressure-integral and far-field dampings in units of ω·a(∞) of the mode.
         inf = InfiniteFrequencyAddedMass(*(np.asarray(v, dtype=float)[valid] for v in infinite))
@@ -626,6 +614,66 @@ def mapped_section_coefficients(scale: ArrayLike, a1: ArrayLike, a3: ArrayLike, 
                                damping_residual_coupling=out["dc"],
                                residual_heave=out["resh"], residual_sway_roll=out["resa"],
                                multipoles_heave=used_h, multipoles_sway_roll=used_a, lewis=None)
+
+
+@dataclass(frozen=True)
+class _SectionSolution:
+    """The multipole solutions of the non-degenerate sections ``valid``, per (section, frequency) pair."""
+
+    valid: NDArray[np.intp]  # indices of the solved sections, (ns,)
+    scale: _Array  # M of the solved sections, (ns,)
+    a1: _Array
+    a3: _Array
+    higher: _Array | None
+    sec: NDArray[np.intp]  # section (among the solved ones) of each pair, (P,)
+    omega: _Array  # frequency of each pair, (P,)
+    kbar: _Array  # K̄ = ω²M/g of each pair, (P,)
+    heave: _ModeResult
+    anti: _ModeResult
+    used_heave: NDArray[np.int_]
+    used_anti: NDArray[np.int_]
+
+
+def _solve_sections(scale: ArrayLike, a1: ArrayLike, a3: ArrayLike, higher: ArrayLike | None, degenerate: ArrayLike,
+                    breadth: ArrayLike, draught: ArrayLike, omega: ArrayLike, gravity: float, n_multipoles: int,
+                    max_multipoles: int, residual_tolerance: float, n_points: int | None,
+                    keep_multipoles: bool = False) -> tuple[_Array, int, int, _SectionSolution | None]:
+    """Validate the input and solve the heave and sway/roll problems of all non-degenerate sections (the solver of
+    :func:`mapped_section_coefficients`). Returns the frequencies, the numbers of sections and frequencies, and
+    the solution (``None`` when every section is degenerate)."""
+    om = np.atleast_1d(np.asarray(omega, dtype=float)).ravel()
+    if not np.all(np.isfinite(om)) or np.any(om <= 0.0):
+        raise ValueError("frequencies must be positive and finite (the 2D heave added mass diverges as ω → 0)")
+    if n_multipoles < 1 or max_multipoles < n_multipoles:
+        raise ValueError("need 1 <= n_multipoles <= max_multipoles")
+    if n_points is not None and n_points <= max_multipoles:
+        raise ValueError("n_points must exceed max_multipoles")
+    scale_all = np.asarray(scale, dtype=float)
+    n_sec, n_om = scale_all.shape[0], om.shape[0]
+    valid = np.flatnonzero(~np.asarray(degenerate))
+    if not valid.size:
+        return om, n_sec, n_om, None
+    m_s = scale_all[valid]
+    a1_s = np.asarray(a1, dtype=float)[valid]
+    a3_s = np.asarray(a3, dtype=float)[valid]
+    higher_s = None
+    if higher is not None and np.shape(higher)[1] > 0:
+        higher_s = np.asarray(higher, dtype=float).reshape(n_sec, -1)[valid]
+    sec = np.repeat(np.arange(valid.size), n_om)
+    om_p = np.tile(om, valid.size)
+    kbar = om_p**2 / gravity * m_s[sec]
+    ladder = _multipole_ladder(n_multipoles, max_multipoles)
+    # Near-cusp forms start higher: N ≥ 2.4·max(H0, 1/H0) keeps flat and narrow forms within ~0.3 %.
+    h0 = np.asarray(breadth, dtype=float)[valid] / (2.0 * np.asarray(draught, dtype=float)[valid])
+    need = 2.4 * np.maximum(h0, 1.0 / h0)
+    start_s = np.minimum(np.searchsorted(np.asarray(ladder, dtype=float), need - 1e-9), len(ladder) - 1)
+    start = start_s[sec]
+    cache = _SourceCache(a1_s, a3_s, sec, kbar, higher_s)
+    heave, nh = _solve_adaptive(a1_s, a3_s, sec, kbar, ladder, start, n_points, residual_tolerance, False, cache,
+                                higher_s, keep_multipoles)
+    anti, na = _solve_adaptive(a1_s, a3_s, sec, kbar, ladder, start, n_points, residual_tolerance, True, cache,
+                               higher_s, keep_multipoles)
+    return om, n_sec, n_om, _SectionSolution(valid, m_s, a1_s, a3_s, higher_s, sec, om_p, kbar, heave, anti, nh, na)
 
 
 def _coefficients(heave: _ModeResult, anti: _ModeResult, m: _Array, om: _Array, kbar: _Array,
@@ -664,6 +712,115 @@ def _coefficients(heave: _ModeResult, anti: _ModeResult, m: _Array, om: _Array, 
     res["ar"] = kbar * m * np.abs(amp_r)
     res["resa"] = anti.residual
     return res
+
+
+@dataclass(frozen=True)
+class SectionPotentials:
+    """Radiation potentials of sections on their contours, per unit velocity; body convention, port half.
+
+    The contour runs from the keel (θ → 0) to the port waterline (θ → π/2) on Gauss-Legendre points of θ; the
+    starboard half is the mirror image ``y → −y``, on which the heave potential is the same and the sway and roll
+    potentials change sign. With the normal ``n`` out of the hull into the water, ``n dl = (dz, −dy) dθ`` in
+    (y, z) on the port half, and the potentials satisfy ``∂φ_j/∂n = n_j`` with ``n_2 = n_y``, ``n_3 = n_z`` and
+    ``n_4 = y n_z − z n_y`` (roll about the origin in the waterline). Their pressure integral is the
+    radiation force: ``ρ ∮ φ_j n_i dl = −(a_ij + i b_ij/ω)`` (time factor ``e^(−iωt)``).
+
+    Attributes:
+        omega: frequencies [rad/s], (n_omega,).
+        theta: contour parameter of the points [rad], (n_theta,).
+        weights: Gauss-Legendre weights of the points [rad], (n_theta,).
+        y, z: points of the port half contour [m], (n_sections, n_theta) (z up from the waterline, ≤ 0).
+        dy, dz: their derivatives with respect to θ [m/rad], (n_sections, n_theta).
+        sway, heave, roll: potentials per unit velocity [m] (per unit roll rate [m²]), complex, (n_sections,
+            n_omega, n_theta); zero on degenerate sections.
+    """
+
+    omega: _Array
+    theta: _Array
+    weights: _Array
+    y: _Array
+    z: _Array
+    dy: _Array
+    dz: _Array
+    sway: _CArray
+    heave: _CArray
+    roll: _CArray
+
+
+def _wave_potential(zc: _CArray, kbar: _Array, antisymmetric: bool) -> _CArray:
+    """``Φ_s + iΦ_r`` of the wave source (heave) or dipole (sway, roll) at the points ``zc = X + iY`` (M = 1)."""
+    kv = kbar[:, None]
+    w = 1j * kv * zc
+    exp_w = np.exp(w)
+    src = _scaled_exp1(w) + 1j * math.pi * exp_w
+    if antisymmetric:
+        return (-1.0 / zc + 1j * kv * src).real + 1j * (1j * kv * math.pi * exp_w).real
+    return src.real + 1j * (math.pi * exp_w).real
+
+
+def mapped_section_potentials(scale: ArrayLike, a1: ArrayLike, a3: ArrayLike, higher: ArrayLike | None,
+                              degenerate: ArrayLike, breadth: ArrayLike, draught: ArrayLike, omega: ArrayLike, *,
+                              n_theta: int = 64, gravity: float = GRAVITY, n_multipoles: int = 12,
+                              max_multipoles: int = 96, residual_tolerance: float = 2e-3,
+                              n_points: int | None = None) -> SectionPotentials:
+    """The radiation potentials of the Ursell-Tasai solution (:func:`mapped_section_coefficients`) on the contour.
+
+    The same solution, ``Φ̃ = s (Φ_s + iΦ_r) + Σ_m P_m φ_m`` with ``φ_m = Re g_m − K̄ Im h_m`` (module docstring),
+    evaluated on ``n_theta`` Gauss-Legendre points of the half contour and made dimensional (M Φ̃ per unit
+    velocity, M² Φ̃ per unit roll rate) in the body convention: the Ursell plane's heave is downwards and its
+    rotation from X to Y is roll starboard side up, so heave and roll change sign, sway does not. These are the
+    sectional potentials of the Haskind relation in strip theory (Salvesen, Tuck & Faltinsen 1970, eq. 36;
+    :mod:`~ship_sim_ros.physics.hydrodynamics.diffraction`).
+
+    Args:
+        scale, a1, a3, higher, degenerate, breadth, draught: the mappings, as for
+            :func:`mapped_section_coefficients`.
+        omega: frequencies ω > 0 [rad/s], (n_omega,).
+        n_theta: points on the half contour.
+        gravity, n_multipoles, max_multipoles, residual_tolerance, n_points: see
+            :func:`lewis_section_coefficients`.
+    """
+    om, n_sec, n_om, solution = _solve_sections(scale, a1, a3, higher, degenerate, breadth, draught, omega,
+                                                gravity, n_multipoles, max_multipoles, residual_tolerance, n_points,
+                                                keep_multipoles=True)
+    theta, weights = _gauss_legendre_half_pi(n_theta)
+    shape = (n_sec, n_theta)
+    y, z, dy, dz = np.zeros(shape), np.zeros(shape), np.zeros(shape), np.zeros(shape)
+    potentials = {name: np.zeros((n_sec, n_om, n_theta), dtype=complex) for name in ("sway", "heave", "roll")}
+    if solution is not None:
+        sol = solution
+        m_s = sol.scale
+        x_u, y_u, dx_u, dy_u = _contour(sol.a1, sol.a3, theta, sol.higher)
+        y[sol.valid], z[sol.valid] = m_s[:, None] * x_u, -m_s[:, None] * y_u
+        dy[sol.valid], dz[sol.valid] = m_s[:, None] * dx_u, -m_s[:, None] * dy_u
+        zc = (x_u + 1j * y_u)[sol.sec]
+        for antisymmetric, result in ((False, sol.heave), (True, sol.anti)):
+            n_max = result.multipoles[0].shape[1]
+            real_g = np.empty((m_s.size, n_theta, n_max))
+            imag_h = np.empty((m_s.size, n_theta, n_max))
+            for k in range(n_max):
+                g, h = _multipole_terms(sol.a1, sol.a3, theta, k + 1, antisymmetric, sol.higher)
+                real_g[:, :, k], imag_h[:, :, k] = g.real, h.imag
+            wave = _wave_potential(zc, sol.kbar, antisymmetric)
+            names = ("sway", "roll") if antisymmetric else ("heave",)
+            for shape_index, name in enumerate(names):
+                p = result.multipoles[shape_index].reshape(m_s.size, n_om, n_max)
+                kbar = sol.kbar.reshape(m_s.size, n_om, 1)
+                phi = (result.strength[shape_index][:, None] * wave).reshape(m_s.size, n_om, n_theta)
+                phi += np.einsum("som,sjm->soj", p, real_g) - kbar * np.einsum("som,sjm->soj", p, imag_h)
+                factor = {"sway": m_s, "heave": -m_s, "roll": -m_s**2}[name]
+                phi *= factor[:, None, None]
+                potentials[name][sol.valid] = phi
+    return SectionPotentials(om, theta, weights, y, z, dy, dz, potentials["sway"], potentials["heave"],
+                             potentials["roll"])
+
+
+def lewis_section_potentials(lewis: LewisCoefficients, omega: ArrayLike, *, n_theta: int = 64,
+                             gravity: float = GRAVITY, **solver) -> SectionPotentials:
+    """:func:`mapped_section_potentials` of Lewis sections (``solver``: the multipole settings of
+    :func:`lewis_section_coefficients`)."""
+    return mapped_section_potentials(lewis.scale, lewis.a1, lewis.a3, None, lewis.degenerate, lewis.breadth,
+                                     lewis.draught, omega, n_theta=n_theta, gravity=gravity, **solver)
 
 
 def section_coefficients(breadth: ArrayLike, draught: ArrayLike, area_coefficient: ArrayLike, omega: ArrayLike, *,

@@ -195,6 +195,11 @@ class StripTheory:
         return tables
 
     @property
+    def waterline_heights(self) -> np.ndarray:
+        """Height of the calm-water equilibrium waterline above the keel at each station [m] (trim included)."""
+        return self._waterline
+
+    @property
     def geometry(self) -> SectionGeometry:
         return self.tables.geometry
 

@@ -23,7 +23,8 @@ from .manoeuvring_data import (
 )
 
 __all__ = ["MassProperties", "Rudder", "Propeller", "BilgeKeel", "ROLL_DAMPING_MODES", "RollDampingSpecification",
-           "ManoeuvringParameters", "SECTION_MAPPINGS", "RADIATION_SOURCES", "RadiationSpecification", "Ship"]
+           "ManoeuvringParameters", "SECTION_MAPPINGS", "DIFFRACTION_METHODS", "RADIATION_SOURCES",
+           "RadiationSpecification", "Ship"]
 
 
 @dataclass(frozen=True)
@@ -154,6 +155,9 @@ class ManoeuvringParameters:
 
 
 SECTION_MAPPINGS = ("lewis", "close_fit")
+DIFFRACTION_METHODS = ("relative_motion", "haskind")
+"""Strip theory's diffraction: the relative-motion form of the thesis (Koskinen 2012, §4.1.2) or Salvesen, Tuck &
+Faltinsen's through the Haskind relation (``physics.hydrodynamics.diffraction``)."""
 """How strip theory maps the ship's sections: Lewis forms (B, T, σ) or the close-fit mapping of the offsets."""
 
 
@@ -212,6 +216,8 @@ class Ship:
     """The MMG hull, propeller and rudder model (``None``: the ship has none, so only the 3dof model runs)."""
     section_mapping: str = "lewis"
     """The sections of strip theory, one of :data:`SECTION_MAPPINGS` (``physics.hydrodynamics.strip_theory``)."""
+    diffraction_method: str = "relative_motion"
+    """Strip theory's diffraction, one of :data:`DIFFRACTION_METHODS` (a radiation database brings its own)."""
     radiation: RadiationSpecification = field(default_factory=RadiationSpecification)
     """The source of the radiation coefficients and the diffraction force (default: strip theory)."""
 
@@ -219,6 +225,9 @@ class Ship:
         if self.section_mapping not in SECTION_MAPPINGS:
             raise ValueError(f"section mapping must be one of {', '.join(SECTION_MAPPINGS)}, "
                              f"found {self.section_mapping!r}")
+        if self.diffraction_method not in DIFFRACTION_METHODS:
+            raise ValueError(f"diffraction method must be one of {', '.join(DIFFRACTION_METHODS)}, "
+                             f"found {self.diffraction_method!r}")
 
     @property
     def centre_of_gravity(self) -> np.ndarray:

@@ -1,0 +1,166 @@
+"""Strip-theory diffraction against a 3D panel method at zero speed, and its forward-speed terms against the
+Salvesen-Tuck-Faltinsen (1970) coefficients in long waves, for the relative-motion and the Haskind forms."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from ship_sim_ros.analysis.linear import froude_krylov_transfer
+from ship_sim_ros.io.ship_file import load_ship
+from ship_sim_ros.physics.hydrodynamics.diffraction import HaskindTransfer, diffraction_transfer, haskind_transfer
+from ship_sim_ros.physics.hydrodynamics.strip_theory import StripTheory
+from ship_sim_ros.physics.vessel.hydrostatics import HydrostaticModel
+
+OMEGA_3D = np.array([0.5, 0.8, 1.1, 1.4])
+HEADINGS = {"head": math.pi, "bow_quartering": 0.75 * math.pi, "beam": 0.5 * math.pi}
+STRIP_GRID = np.linspace(0.1, 2.5, 25)  # 0.1 rad/s apart: the test frequencies are grid points
+
+
+@pytest.fixture(scope="session")
+def barge_case(box_barge):
+    """The box barge with close-fit sections (its sharp bilge), its strip theory, linear Froude-Krylov loads and
+    a Capytaine run of its hull (zero speed, deep water) at the test frequencies and headings."""
+    capytaine = pytest.importorskip("capytaine")
+    del capytaine
+    from ship_sim_ros.physics.hydrodynamics.panel_method import PanelMethodSettings, panel_method_coefficients
+
+    ship = dataclasses.replace(box_barge, section_mapping="close_fit")
+    eq = HydrostaticModel(ship).equilibrium()
+    strip = StripTheory(ship, omega=STRIP_GRID, equilibrium=eq)
+    panel = panel_method_coefficients(ship, OMEGA_3D, list(HEADINGS.values()), equilibrium=eq,
+                                      settings=PanelMethodSettings(infinite_frequency=False))
+    fk = {name: froude_krylov_transfer(ship, eq, OMEGA_3D, mu) for name, mu in HEADINGS.items()}
+    return ship, strip, panel, fk, haskind_transfer(strip)
+
+
+def _excitation(case, heading: str, form: str) -> tuple[np.ndarray, np.ndarray]:
+    """(ours, 3D) total excitation (Froude-Krylov + diffraction), (W, 6), at zero speed."""
+    ship, strip, panel, fk, haskind = case
+    mu = HEADINGS[heading]
+    k = OMEGA_3D**2 / ship.gravity
+    transfer = haskind if form == "haskind" else (lambda *args: diffraction_transfer(strip, *args))
+    ours = fk[heading] + transfer(OMEGA_3D, k, np.full(OMEGA_3D.size, mu), 0.0)
+    return ours, panel.excitation[:, list(HEADINGS).index(heading)]
+
+
+def _relative_error(ours: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """``|F/F_3D − 1|``: below 0.1 means within 10 % in amplitude and within about 6° in phase."""
+    return np.abs(ours / reference - 1.0)
+
+
+# Points where the Haskind form meets the 3D run (|F/F_3D − 1| < 0.1): all of beam seas; in head and
+# bow-quartering seas only the longest waves, λ ≈ 2.5 L (from 0.8 rad/s on, λ ≲ L, the Froude-Krylov and
+# diffraction heave nearly cancel and strip theory misses the small remainder by tens of per cent and degrees).
+TARGET_POINTS = {
+    ("beam", 1): slice(None),  # sway
+    ("beam", 2): slice(None),  # heave
+    ("bow_quartering", 1): slice(0, 2),
+    ("bow_quartering", 2): slice(0, 1),
+    ("head", 2): slice(0, 1),
+}
+
+
+@pytest.mark.parametrize(("heading", "dof"), list(TARGET_POINTS))
+def test_haskind_excitation_meets_the_3d_panel_method(barge_case, heading, dof):
+    ours, reference = _excitation(barge_case, heading, "haskind")
+    points = TARGET_POINTS[(heading, dof)]
+    error = _relative_error(ours[points, dof], reference[points, dof])
+    assert np.all(error < 0.10), (heading, dof, error)
+
+
+def test_both_forms_meet_the_3d_heave_in_long_waves(barge_case):
+    # λ = 2.5 L: the two forms differ little (their diffraction is a small part of the load), both within 10 %.
+    for heading in HEADINGS:
+        for form in ("haskind", "relative_motion"):
+            ours, reference = _excitation(barge_case, heading, form)
+            assert _relative_error(ours[0, 2], reference[0, 2]) < 0.10, (heading, form)
+
+
+@pytest.mark.xfail(strict=True, reason="the relative-motion form takes the particle kinematics at one depth on the "
+                   "centreplane: in beam seas its total heave excitation falls short of the 3D one as the waves "
+                   "shorten (-23 % at 1.1 rad/s, -37 % and -60° at 1.4 rad/s on this barge)")
+def test_relative_motion_heave_excitation_meets_the_3d_panel_method_in_beam_seas(barge_case):
+    ours, reference = _excitation(barge_case, "beam", "relative_motion")
+    assert np.all(_relative_error(ours[:, 2], reference[:, 2]) < 0.10)
+
+
+@pytest.mark.xfail(strict=True, reason="the roll excitation of this barge (G in the waterline) is a small "
+                   "difference of the Froude-Krylov and diffraction moments, which cancel near 1.1 rad/s; the 2D "
+                   "roll diffraction of the close-fit box section is 10-40 % low against the 3D one, and the "
+                   "total is 25-43 % high (Haskind; 40-100 % relative motion) away from that cancellation")
+@pytest.mark.parametrize("form", ["haskind", "relative_motion"])
+def test_roll_excitation_meets_the_3d_panel_method_in_beam_seas(barge_case, form):
+    ours, reference = _excitation(barge_case, "beam", form)
+    assert np.all(_relative_error(ours[:, 3], reference[:, 3]) < 0.10)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Forward speed: long waves on a Wigley hull (pointed ends, so that no transom terms arise)
+# ---------------------------------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="session")
+def wigley_strip(config_dir):
+    ship = load_ship(config_dir / "ships" / "wigley_1.yaml")
+    return StripTheory(ship, omega=np.linspace(0.25, 6.0, 24))
+
+
+def _long_wave_reference(strip: StripTheory, omega: float, speed: float) -> tuple[np.ndarray, np.ndarray]:
+    """In waves long against the hull (k → 0) the incident vertical velocity ``w = −iω`` is the same on every
+    section and the diffraction load is the radiation load of the heave velocity −w (STF 1970, Table 1):
+    ``F_j = (−iω_e A_j3(U) + B_j3(U)) w``. Returns that at speed U and the same with A_j3, B_j3 at zero speed."""
+    a, b = strip.coefficients([omega], speed)
+    a0, b0 = strip.coefficients([omega], 0.0)
+    w = -1j * omega
+    return (-1j * omega * a[0, :, 2] + b[0, :, 2]) * w, (-1j * omega * a0[0, :, 2] + b0[0, :, 2]) * w
+
+
+@pytest.mark.parametrize("speed", [0.0, 1.5])
+def test_haskind_long_wave_limit_is_the_stf_heave_pitch_radiation_load(wigley_strip, speed):
+    # Haskind in long waves: h_3 → −ω_e ω (a33 + i b33/ω_e); F_5 = −∫(x + iU/ω_e) h_3 dx gives STF's
+    # A53 = −∫x a33 + U B33/ω², B53 = −∫x b33 − U A33.
+    omega, k, mu = 2.5, 1e-7, math.pi
+    load = HaskindTransfer(wigley_strip)([omega], [k], [mu], speed)[0]
+    expected, _ = _long_wave_reference(wigley_strip, omega, speed)
+    scale = abs(expected[2])
+    np.testing.assert_allclose(load[2], expected[2], rtol=0, atol=5e-3 * scale)
+    np.testing.assert_allclose(load[4], expected[4], rtol=0, atol=5e-3 * scale * wigley_strip.ship.length)
+
+
+def test_relative_motion_long_wave_limit_carries_the_u_a33_speed_coupling(wigley_strip):
+    # The relative-motion pitch moment −∫x (a33 ẇ + (b33 − U ∂a33/∂x) w) dx: by parts, with a33 = 0 at the
+    # pointed ends, its speed part is −U A33 w, STF's −U A33 in B53, without the U B33/ω² of A53.
+    omega, k, mu, speed = 2.5, 1e-7, math.pi, 1.5
+    load = diffraction_transfer(wigley_strip, np.array([omega]), np.array([k]), np.array([mu]), speed)[0]
+    full, zero_speed = _long_wave_reference(wigley_strip, omega, speed)
+    a0, b0 = wigley_strip.coefficients([omega], 0.0)
+    w = -1j * omega
+    expected_pitch = zero_speed[4] - speed * a0[0, 2, 2] * w
+    scale = abs(full[2]) * wigley_strip.ship.length
+    np.testing.assert_allclose(load[2], full[2], rtol=0, atol=5e-3 * abs(full[2]))
+    np.testing.assert_allclose(load[4], expected_pitch, rtol=0, atol=5e-3 * scale)
+    # and the U B33/ω² part is what the two forms differ by
+    assert abs(load[4] - full[4]) > 0.05 * abs(full[4] - zero_speed[4])
+
+
+def test_section_potentials_integrate_to_the_section_added_mass_and_damping():
+    # ρ ∮ φ_j n_i dl = −(a_ij + i b_ij/ω): the potentials the Haskind relation uses are those of the coefficients.
+    from ship_sim_ros.physics.hydrodynamics.lewis_forms import lewis_coefficients
+    from ship_sim_ros.physics.hydrodynamics.sections import lewis_section_coefficients, lewis_section_potentials
+
+    lewis = lewis_coefficients(np.array([10.0, 8.0]), np.array([3.0, 4.0]), np.array([0.95, 0.7]))
+    omega = np.array([0.4, 1.0, 2.0])
+    potentials = lewis_section_potentials(lewis, omega)
+    coefficients = lewis_section_coefficients(lewis, omega)
+    rho = 1025.0
+    n_y, n_z = potentials.dz * potentials.weights, -potentials.dy * potentials.weights
+    n_roll = potentials.y * n_z - potentials.z * n_y
+    for phi, n, a, b in ((potentials.heave, n_z, coefficients.a33, coefficients.b33),
+                         (potentials.sway, n_y, coefficients.a22, coefficients.b22),
+                         (potentials.roll, n_roll, coefficients.a44, coefficients.b44),
+                         (potentials.sway, n_roll, coefficients.a24, coefficients.b24)):
+        integral = 2.0 * rho * np.sum(phi * n[:, None, :], axis=-1)  # the two halves contribute alike
+        expected = -(a + 1j * b / omega)
+        np.testing.assert_allclose(integral, expected, rtol=0, atol=2e-3 * np.abs(expected).max())
