@@ -85,3 +85,25 @@ def test_signs_agree_with_strip_theory_and_zero_speed_reciprocity_holds():
     # Head seas excite heave and pitch, not sway, roll or yaw.
     f = np.abs(panel.excitation[0, 0])
     assert f[2] > 0 and f[4] > 0 and max(f[1], f[3], f[5]) < 1e-6 * f[2]
+
+
+def test_refining_the_panels_keeps_the_hull_and_quadruples_the_shell():
+    """``refine: 2`` splits every panel in four by interpolating the offsets: the same surface, the same volume."""
+    from ship_sim_ros.physics.hydrodynamics.panel_method import hull_panel_mesh
+
+    hull = box_hull(20.0, 4.0, 3.0, n_sections=11, n_bottom=2, n_side=3)
+    coarse, fine = (hull_panel_mesh(hull, np.zeros(3), refine) for refine in (1, 2))
+
+    def area_and_volume(mesh):
+        corners = mesh.vertices[mesh.faces]  # (F, 4, 3): two triangles per quad
+        cross = (np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+                 + np.cross(corners[:, 2] - corners[:, 0], corners[:, 3] - corners[:, 0]))
+        centroid = corners.mean(axis=1)
+        return 0.5 * np.linalg.norm(cross, axis=1).sum(), np.sum(centroid * 0.5 * cross) / 3.0
+
+    n_shell = (hull.stations.size - 1) * (hull.heights.shape[1] - 1)
+    assert fine.faces.shape[0] - 2 * 2 * (hull.heights.shape[1] - 1) == 4 * n_shell
+    (a1, v1), (a2, v2) = area_and_volume(coarse), area_and_volume(fine)
+    assert a2 == pytest.approx(a1, rel=1e-12) and v2 == pytest.approx(v1, rel=1e-12)
+    with pytest.raises(ValueError, match="refine"):
+        hull_panel_mesh(hull, np.zeros(3), 0)

@@ -85,6 +85,8 @@ class PanelMethodSettings:
         method: Capytaine's boundary integral equation: ``"direct"`` (Green's identity; symmetric A and B at
             zero speed, robust at the sharp bilge of a barge) or ``"indirect"`` (source distribution).
         n_threads: threads of the linear solver (``None``: Capytaine's default, all cores).
+        refine: panels per section interval and per contour segment of the hull's offsets, each way (1: the
+            offsets' own resolution; 2: four times the panels).
     """
 
     use_symmetry: bool = True
@@ -92,6 +94,7 @@ class PanelMethodSettings:
     infinite_frequency: bool = True
     method: str = "direct"
     n_threads: int | None = None
+    refine: int = 1
 
     def __post_init__(self) -> None:
         if self.method not in ("indirect", "direct"):
@@ -153,13 +156,28 @@ class PanelMesh:
     faces: np.ndarray
 
 
-def hull_panel_mesh(hull: Hull, centre_of_gravity: np.ndarray) -> PanelMesh:
+def _refined(values: np.ndarray, factor: int, axis: int) -> np.ndarray:
+    """``values`` with ``factor − 1`` points linearly interpolated between neighbours along ``axis``."""
+    if factor == 1:
+        return values
+    moved = np.moveaxis(values, axis, 0)
+    fractions = (np.arange(factor) / factor).reshape(1, factor, *([1] * (moved.ndim - 1)))
+    inner = moved[:-1, None] * (1.0 - fractions) + moved[1:, None] * fractions
+    out = np.concatenate([inner.reshape(-1, *moved.shape[1:]), moved[-1:]], axis=0)
+    return np.moveaxis(out, 0, axis)
+
+
+def hull_panel_mesh(hull: Hull, centre_of_gravity: np.ndarray, refine: int = 1) -> PanelMesh:
     """The port half of ``hull`` as quadrilateral panels in the body frame: the shell between neighbouring
     sections and the two end sections (a transom; a pointed end has zero area there and is dropped). The deck is
-    left out: the mesh is clipped at the waterline before it is used."""
-    y, z = hull.half_breadths, hull.heights
+    left out: the mesh is clipped at the waterline before it is used. ``refine`` splits every panel into
+    ``refine × refine``, along the hull and along the contour, by linear interpolation of the offsets."""
+    if refine < 1:
+        raise ValueError(f"refine must be a positive whole number, found {refine}")
+    y = _refined(_refined(hull.half_breadths, refine, 0), refine, 1)
+    z = _refined(_refined(hull.heights, refine, 0), refine, 1)
     n_sec, n_pts = y.shape
-    x = np.repeat(hull.stations[:, None], n_pts, axis=1)
+    x = np.repeat(_refined(hull.stations, refine, 0)[:, None], n_pts, axis=1)
     shell = np.stack([x, y, z], axis=-1).reshape(-1, 3)
     index = np.arange(n_sec * n_pts).reshape(n_sec, n_pts)
     # The quad (s, j), (s, j+1), (s+1, j+1), (s+1, j): (up the contour) × (forward) points out of the port side.
@@ -190,7 +208,7 @@ def _level_frame_rotation(equilibrium: Equilibrium) -> np.ndarray:
 def _capytaine_body(ship: Ship, equilibrium: Equilibrium, settings: PanelMethodSettings, omega_max: float):
     """The Capytaine ``FloatingBody`` of the immersed hull (with its lid), DOFs about G, level frame."""
     cpt = require_capytaine()
-    panels = hull_panel_mesh(ship.hull, ship.centre_of_gravity)
+    panels = hull_panel_mesh(ship.hull, ship.centre_of_gravity, settings.refine)
     rotation = _level_frame_rotation(equilibrium)
     g_level = np.array([0.0, 0.0, equilibrium.z])
     vertices = panels.vertices @ rotation.T + g_level
