@@ -33,14 +33,13 @@ from __future__ import annotations
 
 import hashlib
 import math
-import os
-import pickle
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from ..common.disk_cache import cached_pickle
 from ..geometry.hull import Hull
 from ..vessel.hydrostatics import Equilibrium, HydrostaticModel
 from ..vessel.ship import Ship
@@ -275,25 +274,9 @@ def panel_method_coefficients(ship: Ship, omega: Sequence[float] | np.ndarray,
     eq = HydrostaticModel(ship).equilibrium() if equilibrium is None else equilibrium
     body = _capytaine_body(ship, eq, settings, float(w.max()))
     rotation = _level_frame_rotation(eq)
-    path = None
-    if cache_dir is not None:
-        path = Path(cache_dir) / f"panel-{_cache_key(body, ship, w, mu, settings, rotation)}.pkl"
-        if path.is_file():
-            try:
-                with path.open("rb") as handle:
-                    return pickle.load(handle)
-            except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError):  # a stale cache
-                pass
-    result = _solve(body, ship, w, mu, settings, rotation, progress)
-    if path is not None:
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            temporary = path.with_suffix(f".{os.getpid()}.tmp")
-            with temporary.open("wb") as handle:
-                pickle.dump(result, handle)
-            temporary.replace(path)
-        except OSError:
-            pass
+    path = None if cache_dir is None else \
+        Path(cache_dir) / f"panel-{_cache_key(body, ship, w, mu, settings, rotation)}.pkl"
+    result = cached_pickle(path, lambda: _solve(body, ship, w, mu, settings, rotation, progress))
     return result
 
 

@@ -37,13 +37,12 @@ from __future__ import annotations
 
 import hashlib
 import math
-import os
-import pickle
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from ..common.disk_cache import cached_pickle
 from ..geometry.hull import Hull
 from ..geometry.sections import SectionGeometry
 from ..vessel.hydrostatics import Equilibrium, HydrostaticModel
@@ -173,26 +172,10 @@ class StripTheory:
         }
 
     def _load_tables(self, geometry: SectionGeometry, waterline_height_of_g: float) -> SectionTables:
-        if self.cache_dir is None:
-            return _compute_tables(self.ship, self.omega, geometry, waterline_height_of_g, self._waterline)
-        key = _cache_key(self.ship, self.omega, geometry, waterline_height_of_g)
-        path = self.cache_dir / f"sections-{key}.pkl"
-        if path.is_file():
-            try:
-                with path.open("rb") as handle:
-                    return pickle.load(handle)
-            except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError):  # a stale or older cache
-                pass
-        tables = _compute_tables(self.ship, self.omega, geometry, waterline_height_of_g, self._waterline)
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            temporary = path.with_suffix(f".{os.getpid()}.tmp")
-            with temporary.open("wb") as handle:
-                pickle.dump(tables, handle)
-            temporary.replace(path)
-        except OSError:
-            pass
-        return tables
+        path = None if self.cache_dir is None else \
+            self.cache_dir / f"sections-{_cache_key(self.ship, self.omega, geometry, waterline_height_of_g)}.pkl"
+        return cached_pickle(path, lambda: _compute_tables(self.ship, self.omega, geometry, waterline_height_of_g,
+                                                           self._waterline))
 
     @property
     def waterline_heights(self) -> np.ndarray:
