@@ -26,18 +26,28 @@ class CliError(Exception):
     """A bad command-line value, reported in one line."""
 
 
+MAX_LIST_VALUES = 10_000
+"""The most values a ``start:stop:step`` or comma list may give (a frequency or heading grid)."""
+
+
 def parse_float_list(text: str, name: str) -> np.ndarray:
-    """``a:b:step`` (inclusive range) or ``a,b,c`` into an array; one-line error otherwise."""
+    """``a:b:step`` (inclusive range) or ``a,b,c`` into an array; one-line error otherwise, also for a list of more
+    than :data:`MAX_LIST_VALUES` values."""
     try:
         if ":" in text:
             parts = [float(p) for p in text.split(":")]
-            if len(parts) != 3 or parts[2] <= 0 or parts[1] < parts[0]:
+            if len(parts) != 3 or not all(math.isfinite(p) for p in parts) or parts[2] <= 0 or parts[1] < parts[0]:
                 raise ValueError
             start, stop, step = parts
+            if (stop - start) / step >= MAX_LIST_VALUES:
+                raise CliError(f"{name}: expected at most {MAX_LIST_VALUES} values, found '{text}' "
+                               f"({(stop - start) / step + 1:.3g} values)")
             count = int(math.floor((stop - start) / step + 1e-9)) + 1
             values = start + step * np.arange(count)
         else:
             values = np.array([float(p) for p in text.split(",") if p.strip()])
+            if values.size > MAX_LIST_VALUES:
+                raise CliError(f"{name}: expected at most {MAX_LIST_VALUES} values, found {values.size}")
         if values.size == 0 or not np.all(np.isfinite(values)):
             raise ValueError
     except ValueError:
@@ -197,6 +207,9 @@ def _cmd_coefficients(args: argparse.Namespace) -> int:
     if args.netcdf and args.source != "capytaine":
         raise CliError("--netcdf: the NetCDF database needs --source capytaine")
     headings_deg = parse_float_list(args.heading_deg, "--heading-deg")
+    if np.any(np.abs(headings_deg) > 360.0):
+        worst = headings_deg[np.argmax(np.abs(headings_deg))]
+        raise CliError(f"--heading-deg: expected angles within ±360°, found {worst:g}")
     ship = load_ship(args.ship)
     speed = _ship_speed(ship, args.froude, None)
     if args.source == "capytaine":
@@ -242,8 +255,8 @@ def _cmd_rao(args: argparse.Namespace) -> int:
         raise CliError(f"--omega: expected positive frequencies, found {omega.min()}")
     if not (math.isfinite(args.amplitude_m) and args.amplitude_m > 0):
         raise CliError(f"--amplitude-m: expected a positive wave amplitude, found {args.amplitude_m}")
-    if not math.isfinite(args.heading_deg):
-        raise CliError(f"--heading-deg: expected a finite angle, found {args.heading_deg}")
+    if not (math.isfinite(args.heading_deg) and abs(args.heading_deg) <= 360.0):
+        raise CliError(f"--heading-deg: expected an angle within ±360°, found {args.heading_deg:g}")
     ship = load_ship(args.ship)
     speed = _ship_speed(ship, args.froude, args.speed_mps)
     definition = MODELS[args.model]

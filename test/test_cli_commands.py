@@ -147,3 +147,18 @@ def test_rao_5dof_needs_a_manoeuvring_block_and_6dof_needs_the_time_method(confi
     result = _run("rao", str(config_dir / "ships" / "box_barge.yaml"), "--heading-deg", "90", "--omega", "0.5",
                   "--method", "linear", "--model", "6dof")
     assert result.returncode == 2 and "free-surge" in result.stderr and "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["coefficients", "box_barge.yaml", "--omega", "0:1e30:1"], "--omega: expected at most 10000 values"),
+    (["coefficients", "box_barge.yaml", "--source", "capytaine", "--heading-deg", "1e30"],
+     "--heading-deg: expected angles within ±360°"),
+    (["rao", "box_barge.yaml", "--heading-deg", "1e30", "--omega", "1.0"],
+     "--heading-deg: expected an angle within ±360°"),
+])
+def test_absurd_grids_and_headings_are_one_line_errors(config_dir, capsys, argv, message):
+    """A grid of 1e30 points would exhaust memory and a heading of 1e30° has no meaning: refused before any work."""
+    argv = [argv[0], str(config_dir / "ships" / argv[1]), *argv[2:]]
+    assert main(argv) == 2
+    error = capsys.readouterr().err.strip()
+    assert message in error and "\n" not in error
