@@ -39,6 +39,8 @@ Layout (every length in m, hull frame: x from the AP, z from the keel)::
     radiation:                         # optional, the source of the radiation and diffraction coefficients
       source: strip_theory | capytaine | file   # default strip_theory; capytaine needs the bem extra
       file: ships/box_barge.nc         # file: a Capytaine NetCDF database (relative to this file or config/)
+      memory: convolution | state_space  # optional, the time domain's radiation memory (default convolution)
+      memory_fit_error: 0.01           # optional, state_space: the stated fit error of A(ω), B(ω), in (0, 0.5]
     reference: {gm_m: 1.27, ...}       # optional published values, used by tests and reports
     notes: free text                   # optional
 
@@ -90,6 +92,8 @@ key                              range, and why
                                  ``kappa``, ``gamma_plus``, ``gamma_minus`` 0..2, ``l_R`` −2..2, ``t_R`` 0..1,
                                  ``a_H`` 0..1.5, ``x_H`` −1..1, ``max_angle_deg`` 0 < δ <= 90,
                                  ``max_rate_deg_s`` 0 < rate <= 60 (Froude-scaled models turn 5-20 °/s)
+``radiation.memory_fit_error``   0 < ε <= 0.5: the relative error of the state-space memory's fit of A(ω) and
+                                 B(ω); above half the fit no longer describes them
 ===============================  ================================================================================
 """
 
@@ -114,7 +118,9 @@ from ..physics.manoeuvring.rudder import fujii_lift_gradient
 from ..physics.vessel.hydrostatics import upright_hydrostatics
 from ..physics.vessel.manoeuvring_data import MMGHullCoefficients, PropellerParameters, RudderParameters
 from ..physics.vessel.ship import (
+    DEFAULT_MEMORY_FIT_ERROR,
     DIFFRACTION_METHODS,
+    RADIATION_MEMORY_MODELS,
     RADIATION_SOURCES,
     ROLL_DAMPING_MODES,
     SECTION_MAPPINGS,
@@ -353,6 +359,8 @@ def _read_radiation(node: ConfigNode, path: Path) -> RadiationSpecification:
     """The ``radiation`` block: the source, and for ``file`` the Capytaine NetCDF database, read here."""
     source = node.string("source", "strip_theory", choices=RADIATION_SOURCES)
     file_value = node.string("file") if source == "file" else None
+    memory = node.string("memory", "convolution", choices=RADIATION_MEMORY_MODELS)
+    fit_error = node.number("memory_fit_error", DEFAULT_MEMORY_FIT_ERROR, positive=True, maximum=0.5)
     node.finish()
     if source == "capytaine":
         from ..physics.hydrodynamics.panel_method import require_capytaine
@@ -369,7 +377,7 @@ def _read_radiation(node: ConfigNode, path: Path) -> RadiationSpecification:
         if not database_path.is_file():
             raise node.error("file", "the path of an existing Capytaine NetCDF database", file_value)
         database = read_bem_database(database_path)
-    return RadiationSpecification(source, file_value, database)
+    return RadiationSpecification(source, file_value, database, memory, fit_error)
 
 
 def _check_offsets_span(node: ConfigNode, hull: Hull, length: float) -> None:

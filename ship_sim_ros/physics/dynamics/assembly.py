@@ -332,7 +332,8 @@ def build_wave_induced_model(ship: Ship, waves, speed: float, dt: float, blocked
     if options.radiation:
         retardation = zero_speed_retardation(strip) if database is None else database_retardation(database)
         memory = MemoryForce(retardation, dt, forward_speed=speed, equilibrium_pitch=eq.pitch,
-                             corner=wave_frequency_corner(strip if database is None else database))
+                             corner=wave_frequency_corner(strip if database is None else database),
+                             memory=ship.radiation.memory, fit_error=ship.radiation.memory_fit_error)
         models.append(memory)
         mass = mass + retardation.added_mass_infinity
     transfer = None

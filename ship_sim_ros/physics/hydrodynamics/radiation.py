@@ -44,6 +44,7 @@ import numba
 import numpy as np
 
 from ..common.kinematics import euler_rates, rotation_matrix
+from .radiation_state_space import DEFAULT_FIT_ERROR, MEMORY_MODELS, StateSpaceMemory
 
 __all__ = [
     "RetardationFunctions",
@@ -407,6 +408,12 @@ class MemoryForce:
     does it); the model then knows the step points, and an RK4 stage at ``t_k + h`` combines the stored history
     with the stage's own velocity (the filter is stepped to the stage by the same trapezoidal rule).
 
+    **Memory model** (``memory``, :data:`.radiation_state_space.MEMORY_MODELS`): ``"convolution"`` (the default)
+    takes the history sums above; ``"state_space"`` replaces the kernels by rational fits of ``K(jω)`` to the
+    stated ``fit_error`` (Perez & Fossen 2008; :class:`.radiation_state_space.StateSpaceMemory`), whose fixed state
+    gives the same stage offsets and stage matrices; the zero-frequency added mass, ``∫G`` and ``ε`` are then the
+    fit's own. Everything else (the seakeeping velocities, the filter, the speed moments) is shared.
+
     Attributes:
         zero_frequency_added_mass: (6, 6) ``A(0) = A∞ − ∫ τ K dτ`` as the history sum takes it, the added mass
             that a motion slow compared with the kernels meets (:mod:`.model` gives the manoeuvring model's there).
@@ -419,8 +426,13 @@ class MemoryForce:
     """History columns: the five seakeeping velocities s, then their wave-frequency displacements d."""
 
     def __init__(self, retardation: RetardationFunctions, dt: float, forward_speed: float = 0.0,
-                 equilibrium_pitch: float = 0.0, corner: float | None = None) -> None:
+                 equilibrium_pitch: float = 0.0, corner: float | None = None, memory: str = "convolution",
+                 fit_error: float = DEFAULT_FIT_ERROR) -> None:
+        if memory not in MEMORY_MODELS:
+            raise ValueError(f"the radiation memory must be one of {', '.join(MEMORY_MODELS)}, found {memory!r}")
         self.dt = float(dt)
+        self.memory = memory
+        self.fit_error = float(fit_error)
         self.retardation = retardation
         n = max(2, int(math.ceil(retardation.truncation_time / self.dt)) + 1)
         self.length = n
@@ -433,6 +445,47 @@ class MemoryForce:
         self.equilibrium_pitch = float(equilibrium_pitch)
         self.corner = float(corner or 0.0)
         grid = np.arange(n) * self.dt
+        weights = np.ones(n)
+        weights[0] = weights[-1] = 0.5
+        # A(0) = A∞ − ∫ τ K dτ as this model's history sum takes it: the added mass that a slowly accelerating
+        # motion meets (∫ K(τ) ẋ(t − τ) dτ ≈ ẋ ∫K − ẍ ∫ τ K dτ; Ogilvie's relation (3) at ω → 0).
+        self.zero_frequency_added_mass: np.ndarray = retardation.added_mass_infinity - self.dt * np.einsum(
+            "j,j,jab->ab", weights, grid, retardation.sample(grid))
+        self._state_space: StateSpaceMemory | None = None
+        if memory == "state_space":
+            # The fitted state-space model supplies the history's part (radiation_state_space): its stage offsets,
+            # its stage's own-row matrices in place of h/2 K(0), and its own A(0), ∫G and ε.
+            self._state_space = StateSpaceMemory(retardation, dofs, self.dt, u, self.fit_error)
+            own_row = self._state_space.own_stage_matrices
+            residue, tail_sum = self._state_space.residue, self._state_space.tail_integral
+            self.zero_frequency_added_mass[np.ix_(dofs, dofs)] = self._state_space.zero_frequency_added_mass
+        else:
+            own_row, residue, tail_sum = self._convolution_setup(grid, weights)
+        # The stage's own row [s, d, s_w]: B∞ on s (zero-speed kernels: none), the memory's own-row part on s and d
+        # (h/2 K(0) for the convolution), and the speed moments' A∞ terms on s_w: + U A∞_3· s_w in pitch,
+        # − U A∞_2· s_w in yaw.
+        a_inf = retardation.added_mass_infinity
+        b_inf = retardation.damping_infinity[np.ix_(dofs, dofs)]
+        self._stage_matrices = np.zeros((3, 5, 3 * _CHANNELS))
+        for stage in range(3):
+            self._stage_matrices[stage, :, :_CHANNELS] = b_inf
+            self._stage_matrices[stage, :, :c] += own_row[stage]
+            self._stage_matrices[stage, 3, c:] = -u * a_inf[2, dofs]  # + U A∞_3· s_w in pitch
+            self._stage_matrices[stage, 4, :_CHANNELS] += u * tail_sum  # − U (A∞ − A(0))_2· s in yaw
+            self._stage_matrices[stage, 4, _CHANNELS:c] = u * residue  # − U ε_2· d in yaw
+        self._stage_offsets = np.zeros((3, 5))
+        # Filter steps to the three stages (h = 0, dt/2, dt).
+        self._filters = [_wave_frequency_filter(self.corner, 0.5 * stage * self.dt) for stage in range(3)]
+        self._t_last: float | None = None
+        self._filter_state = np.zeros((_CHANNELS, 2))
+        self._velocities = np.zeros(_CHANNELS)
+        self._row = np.zeros(3 * _CHANNELS)
+
+    def _convolution_setup(self, grid: np.ndarray, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The convolution's kernels, pairs and history; returns its stage's own-row part ``h/2 K(0)`` (3, 5, 10),
+        the truncation residue ε and ``∫G`` of the sway row (with the history sum's own weights)."""
+        retardation, dofs, c, u, n = (self.retardation, self._DOFS, self._HISTORY_COLUMNS, self.forward_speed,
+                                      self.length)
         # G(τ) = ∫_τ^T K of the sway row, and the truncation residue ε = G(0) = ∫K (zero for the exact kernel).
         sway_tail = _tail_integral(retardation.times, retardation.kernels[:, 1, dofs])
         residue = sway_tail[0]
@@ -449,12 +502,6 @@ class MemoryForce:
 
         full = sampled(grid)
         half = sampled(grid + 0.5 * self.dt)
-        weights = np.ones(n)
-        weights[0] = weights[-1] = 0.5
-        # A(0) = A∞ − ∫ τ K dτ as this model's history sum takes it: the added mass that a slowly accelerating
-        # motion meets (∫ K(τ) ẋ(t − τ) dτ ≈ ẋ ∫K − ẍ ∫ τ K dτ; Ogilvie's relation (3) at ω → 0).
-        self.zero_frequency_added_mass: np.ndarray = retardation.added_mass_infinity - self.dt * np.einsum(
-            "j,j,jab->ab", weights, grid, retardation.sample(grid))
         # History sums for a stage at t_k + h, h in {0, dt/2, dt}: dt Σ_j c_j K(h + j dt) x_{k−j}.
         kernels = {
             0: self.dt * weights[:, None, None] * full,
@@ -475,30 +522,14 @@ class MemoryForce:
         self._first_samples = np.ascontiguousarray(
             np.stack([m[rows, columns] for m in (k0, k_half, k_full, k_last)]))
         self._end_sum = np.zeros(5)
-        # The stage's own row [s, d, s_w]: B∞ on s (zero-speed kernels: none), h/2 K(0) on s and d, and the speed
-        # moments' A∞ terms on s_w: + U A∞_3· s_w in pitch, − U A∞_2· s_w in yaw.
-        a_inf = retardation.added_mass_infinity
-        b_inf = retardation.damping_infinity[np.ix_(dofs, dofs)]
         # ∫G = A∞ − A(0), taken with the history sum's own weights so that a constant s cancels exactly.
         tail_sum = self.dt * np.array([weights @ np.interp(grid, retardation.times, sway_tail[:, j], right=0.0)
                                        for j in range(_CHANNELS)])
-        self._stage_matrices = np.zeros((3, 5, 3 * _CHANNELS))
-        for stage in range(3):
-            self._stage_matrices[stage, :, :_CHANNELS] = b_inf
-            self._stage_matrices[stage, :, :c] += (0.25 * stage * self.dt) * k0
-            self._stage_matrices[stage, 3, c:] = -u * a_inf[2, dofs]  # + U A∞_3· s_w in pitch
-            self._stage_matrices[stage, 4, :_CHANNELS] += u * tail_sum  # − U (A∞ − A(0))_2· s in yaw
-            self._stage_matrices[stage, 4, _CHANNELS:c] = u * residue  # − U ε_2· d in yaw
-        self._stage_offsets = np.zeros((3, 5))
-        # Filter steps to the three stages (h = 0, dt/2, dt).
-        self._filters = [_wave_frequency_filter(self.corner, 0.5 * stage * self.dt) for stage in range(3)]
         # Doubled ring buffer of the pairs' history values: the window [head, head + n) is contiguous, newest first.
         self._history = np.zeros((self._pair_rows.size, 2 * n))
         self._head = n
-        self._t_last: float | None = None
-        self._filter_state = np.zeros((_CHANNELS, 2))
-        self._velocities = np.zeros(_CHANNELS)
-        self._row = np.zeros(3 * _CHANNELS)
+        own_row = np.stack([(0.25 * stage * self.dt) * k0 for stage in range(3)])
+        return own_row, residue, tail_sum
 
     def velocities(self, state: np.ndarray) -> np.ndarray:
         """The seakeeping velocities ``s`` of a 12-state."""
@@ -513,11 +544,31 @@ class MemoryForce:
         history is fixed between accepted steps, so the long sums are taken once per step, not once per stage.
         Except after a restart, the step-start sum is the previous step's end sum re-weighted at its ends:
         ``S_0(k+1) = S_dt(k) + dt/2 [K(0) x_{k+1} + K(dt) x_k − K((n−1) dt) x_{k+2−n}]``.
+        The state-space memory gives ``offset_h = C (Φ_h z_k + Γ0_h x_k)`` instead (:mod:`.radiation_state_space`).
         """
+        if self._state_space is not None:
+            self._state_space.stage_offsets(self._stage_offsets)
+            return
         _memory_stage_offsets(self._pair_kernels, self._history, self._head, self._pair_rows, self._first_samples,
                               self.dt, self._end_sum, restart, self._stage_offsets, self._end_sum)
 
-    def _record(self) -> None:
+    def _record(self, restart: bool = False) -> None:
+        """Take the step's history row ``[s, d]`` into the memory: the ring buffer (filled with it on a restart) or
+        the state-space model's state."""
+        if self._state_space is not None:
+            if restart:
+                self._state_space.reset(self._row[:self._HISTORY_COLUMNS])
+            else:
+                self._state_space.record(self._row[:self._HISTORY_COLUMNS])
+            return
+        if restart:
+            self._history[:] = self._row[self._pair_columns][:, None]
+            self._head = self.length
+            return
+        self._head -= 1
+        if self._head < 0:
+            self._history[:, self.length:] = self._history[:, : self.length]
+            self._head = self.length - 1
         pairs = self._row[self._pair_columns]
         self._history[:, self._head] = pairs
         self._history[:, self._head + self.length] = pairs
@@ -537,8 +588,7 @@ class MemoryForce:
             self._filter_state[:] = 0.0
         self._row[:_CHANNELS] = s
         self._row[_CHANNELS:] = 0.0
-        self._history[:] = self._row[self._pair_columns][:, None]
-        self._head = self.length
+        self._record(restart=True)
         self._t_last = float(t)
         self._update_stage_offsets(restart=True)
 
@@ -547,10 +597,6 @@ class MemoryForce:
         if self._t_last is None:
             self.reset(state, t)
             return
-        self._head -= 1
-        if self._head < 0:
-            self._history[:, self.length:] = self._history[:, : self.length]
-            self._head = self.length - 1
         s = self.velocities(state)
         transition, gain = self._filters[2]
         self._row[:_CHANNELS] = s

@@ -24,7 +24,8 @@ from .manoeuvring_data import (
 
 __all__ = ["MassProperties", "Rudder", "Propeller", "BilgeKeel", "ROLL_DAMPING_MODES", "RollDampingSpecification",
            "ManoeuvringParameters", "SECTION_MAPPINGS", "DIFFRACTION_METHODS", "WAVE_DRIFT_METHODS",
-           "wave_drift_needs_haskind", "RADIATION_SOURCES", "RadiationSpecification", "Ship"]
+           "wave_drift_needs_haskind", "RADIATION_SOURCES", "RADIATION_MEMORY_MODELS", "DEFAULT_MEMORY_FIT_ERROR",
+           "RadiationSpecification", "Ship"]
 
 
 @dataclass(frozen=True)
@@ -176,6 +177,13 @@ def wave_drift_needs_haskind(wave_drift: str, diffraction_method: str, radiation
 RADIATION_SOURCES = ("strip_theory", "capytaine", "file")
 """Where the radiation and diffraction coefficients come from (:class:`RadiationSpecification`)."""
 
+RADIATION_MEMORY_MODELS = ("convolution", "state_space")
+"""How the time domain takes the radiation memory: Cummins' convolution of the retardation functions, or their
+fitted state-space model (``physics.hydrodynamics.radiation_state_space``)."""
+
+DEFAULT_MEMORY_FIT_ERROR = 0.01
+"""The state-space memory's stated fit error of A(ω) and B(ω) (``radiation_state_space``, eq. 3) by default."""
+
 
 @dataclass(frozen=True)
 class RadiationSpecification:
@@ -189,6 +197,8 @@ class RadiationSpecification:
 
     Attributes:
         source: one of :data:`RADIATION_SOURCES`.
+        memory: the time domain's memory model, one of :data:`RADIATION_MEMORY_MODELS` (default the convolution).
+        memory_fit_error: the state-space model's stated fit error ε, in (0, 0.5] (``radiation_state_space``).
         file: the NetCDF file of the ``"file"`` source, as the ship file names it (``None`` otherwise).
         database: a database already at hand (a ``HydrodynamicDatabase`` of ``physics.hydrodynamics.database``:
             the file's content, or a panel result computed elsewhere); ``None``: built from ``source``.
@@ -197,12 +207,19 @@ class RadiationSpecification:
     source: str = "strip_theory"
     file: str | None = None
     database: Any = field(default=None, compare=False, repr=False)
+    memory: str = "convolution"
+    memory_fit_error: float = DEFAULT_MEMORY_FIT_ERROR
 
     def __post_init__(self) -> None:
         if self.source not in RADIATION_SOURCES:
             raise ValueError(f"radiation source must be one of {', '.join(RADIATION_SOURCES)}, found {self.source!r}")
         if self.source == "file" and self.file is None and self.database is None:
             raise ValueError("the radiation source 'file' needs a file (or its database)")
+        if self.memory not in RADIATION_MEMORY_MODELS:
+            raise ValueError(f"radiation memory must be one of {', '.join(RADIATION_MEMORY_MODELS)}, "
+                             f"found {self.memory!r}")
+        if not 0.0 < self.memory_fit_error <= 0.5:
+            raise ValueError(f"radiation memory_fit_error must be in (0, 0.5], found {self.memory_fit_error!r}")
 
 
 @dataclass(frozen=True)
