@@ -208,8 +208,9 @@ def test_memory_loads_equal_the_convolution_at_speed(roro_model, roro, omega):
 
 
 def test_steady_drift_at_speed_meets_no_memory_load(roro_model, roro):
-    """A steady drift at speed held since the start: the state-space memory's load is zero (its K̂(0) = 0, and the
-    yaw speed moment less its zero-frequency value cancels exactly), as the exact kernels' would be."""
+    """A steady drift at speed held since the start: the state-space memory's load is zero from the first step on
+    (its K̂(0) = 0, and the yaw speed moment less its zero-frequency value cancels exactly), as the exact kernels'
+    would be."""
     retardation, eq, strip = roro_model
     speed = roro.speed_from_froude(0.21)
     memory = MemoryForce(retardation, 0.1, forward_speed=speed, equilibrium_pitch=eq.pitch,
@@ -217,12 +218,36 @@ def test_steady_drift_at_speed_meets_no_memory_load(roro_model, roro):
     state = np.zeros(12)
     state[2], state[4], state[6], state[7] = eq.z, eq.pitch, speed, 0.5
     memory.reset(state, 0.0)
+    loads = [memory.force(state, 0.0), memory.force(state, 0.05)]
     for k in range(1, 3001):
         memory.advance(state, 0.1 * k)
-    load = memory.force(state, 300.0)
+        if k in (1, 10, 3000):
+            loads.append(memory.force(state, 0.1 * k))
     munk = speed * retardation.added_mass_infinity[1, 1] * 0.5
-    print(f"steady drift: memory load {load}, Munk moment scale {munk:.4g}")
-    np.testing.assert_allclose(load, 0.0, rtol=0, atol=1e-9 * munk)
+    print(f"steady drift: largest memory load {np.abs(loads).max():.3g}, Munk moment scale {munk:.4g}")
+    np.testing.assert_allclose(np.array(loads), 0.0, rtol=0, atol=1e-9 * munk)
+
+
+def test_zero_frequency_added_mass_is_the_fits(roro_model):
+    """The state-space memory's ``A(0) = A∞ − C A⁻² B`` (the mass matrix's manoeuvring block and the yaw speed
+    moment take it) is its fit's ``Â(ω) = A∞ + Im K̂(jω)/ω`` at ω → 0, and in sway and yaw, where they are used,
+    within 5 % of the convolution's own A(0). (Below the lowest given frequency both extrapolate; in heave, whose 2D
+    added mass grows like log ω as ω → 0, they differ by half.)"""
+    retardation = roro_model[0]
+    state_space = MemoryForce(retardation, 0.1, memory="state_space")
+    convolution = MemoryForce(retardation, 0.1)
+    a_inf = retardation.added_mass_infinity
+    omega = np.array([1e-5])
+    for (i, j), fit in state_space._state_space.fits.items():
+        limit = a_inf[i, j] + fit.response(omega).imag[0] / omega[0]
+        diagonal = np.diag(state_space.zero_frequency_added_mass)
+        scale = math.sqrt(abs(diagonal[i] * diagonal[j]))
+        print(f"({i}, {j}): A(0) {state_space.zero_frequency_added_mass[i, j]:.5g}, fit at 0 {limit:.5g}, "
+              f"convolution {convolution.zero_frequency_added_mass[i, j]:.5g}")
+        assert state_space.zero_frequency_added_mass[i, j] == pytest.approx(limit, abs=1e-6 * scale)
+        if {i, j} <= {1, 5}:
+            assert state_space.zero_frequency_added_mass[i, j] == pytest.approx(
+                convolution.zero_frequency_added_mass[i, j], abs=0.05 * scale)
 
 
 def test_memory_is_a_fixed_state_that_forgets(barge_retardation):

@@ -391,9 +391,10 @@ def calm_water_load(force_models: Sequence[ForceModel], state: np.ndarray, gravi
 
 
 def _memory_copy(memory: MemoryForce, dt: float) -> MemoryForce:
-    """The memory force of the same kernels and speed moments for another step."""
+    """The memory force of the same kernels, memory model and speed moments for another step."""
     return MemoryForce(memory.retardation, dt, forward_speed=memory.forward_speed,
-                       equilibrium_pitch=memory.equilibrium_pitch, corner=memory.corner or None)
+                       equilibrium_pitch=memory.equilibrium_pitch, corner=memory.corner or None,
+                       memory=memory.memory, fit_error=memory.fit_error)
 
 
 def _table_key(model: DriftModel, omega: np.ndarray, headings: np.ndarray, speeds: np.ndarray) -> str:
