@@ -59,6 +59,7 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+import numba
 import numpy as np
 import scipy.linalg
 
@@ -270,6 +271,37 @@ def first_order_hold(a: np.ndarray, b: np.ndarray, h: float) -> tuple[np.ndarray
     return transition, exponential[:n, n:n + m] - ramp, ramp
 
 
+@numba.njit(cache=True)
+def _state_space_record(transition: np.ndarray, block_start: np.ndarray, block_end: np.ndarray,
+                        input_column: np.ndarray, previous_gain: np.ndarray, new_gain: np.ndarray, state: np.ndarray,
+                        inputs: np.ndarray, new_inputs: np.ndarray, scratch: np.ndarray) -> None:
+    """``z ← Φ z + Γ0 x_k + Γ1 x_{k+1}``, then ``x_k ← x_{k+1}`` (compiled, numba): Φ is block diagonal (state r
+    couples to the columns ``[block_start[r], block_end[r])`` only) and each state is driven by one input,
+    ``input_column[r]``, with the gains ``previous_gain[r]``, ``new_gain[r]``."""
+    for r in range(state.size):
+        column = input_column[r]
+        acc = previous_gain[r] * inputs[column] + new_gain[r] * new_inputs[column]
+        for c in range(block_start[r], block_end[r]):
+            acc += transition[r, c] * state[c]
+        scratch[r] = acc
+    state[:] = scratch
+    inputs[:] = new_inputs
+
+
+@numba.njit(cache=True)
+def _state_space_offsets(offset_state: np.ndarray, offset_input: np.ndarray, state: np.ndarray, inputs: np.ndarray,
+                         out: np.ndarray) -> None:
+    """``out (3, 5) = C (Φ_h z + Γ0_h x)`` from the stacked (15, n) and (15, 10) matrices (compiled, numba)."""
+    rows = out.shape[1]
+    for k in range(offset_state.shape[0]):
+        acc = 0.0
+        for c in range(state.size):
+            acc += offset_state[k, c] * state[c]
+        for j in range(inputs.size):
+            acc += offset_input[k, j] * inputs[j]
+        out[k // rows, k % rows] = acc
+
+
 class StateSpaceMemory:
     """The state-space part of :class:`.radiation.MemoryForce` (``memory="state_space"``): what its convolution
     history and kernels give there, from the fits (2) discretised by (4).
@@ -321,28 +353,37 @@ class StateSpaceMemory:
                 blocks.append((a, b, channels + column, {pitch: -u * c}))
         self.order = sum(a.shape[0] for a, *_ in blocks)
         n = self.order
-        self._input = np.zeros((n, columns))
+        inputs = np.zeros((n, columns))
         output = np.zeros((channels, n))
         system = np.zeros((n, n))
+        self._block_start = np.zeros(n, dtype=np.int64)
+        self._block_end = np.zeros(n, dtype=np.int64)
+        self._input_column = np.zeros(n, dtype=np.int64)
         start = 0
         for a, b, column, outputs in blocks:
             block = slice(start, start + a.shape[0])
             system[block, block] = a
-            self._input[block, column] = b[:, 0]
+            inputs[block, column] = b[:, 0]
             for row, c in outputs.items():
                 output[row, block] += c[0]
+            self._block_start[block], self._block_end[block] = start, start + a.shape[0]
+            self._input_column[block] = column
             start += a.shape[0]
         # (4) for the three stages; the block-diagonal system is discretised whole (its blocks do not mix).
-        holds = [first_order_hold(system, self._input, 0.5 * stage * dt) for stage in range(3)]
-        self._transition, self._previous_gain, self._new_gain = holds[2]
+        holds = [first_order_hold(system, inputs, 0.5 * stage * dt) for stage in range(3)]
+        transition, previous_gain, new_gain = holds[2]
+        states = np.arange(n)
+        self._transition = np.ascontiguousarray(transition)
+        self._previous_gain = np.ascontiguousarray(previous_gain[states, self._input_column])
+        self._new_gain = np.ascontiguousarray(new_gain[states, self._input_column])
         self._offset_state = np.ascontiguousarray(np.vstack([output @ hold[0] for hold in holds]))  # (15, n)
         self._offset_input = np.ascontiguousarray(np.vstack([output @ hold[1] for hold in holds]))  # (15, 10)
         self.own_stage_matrices = np.stack([output @ hold[2] for hold in holds])
         # The state of a constant input held forever: z = −A⁻¹ B x.
-        self._steady = -np.linalg.solve(system, self._input) if n else np.zeros((0, columns))
+        self._steady = -np.linalg.solve(system, inputs) if n else np.zeros((0, columns))
         self._state = np.zeros(n)
+        self._scratch = np.zeros(n)
         self._inputs = np.zeros(columns)
-        self._channels = channels
 
     def reset(self, inputs: np.ndarray) -> None:
         """Start from ``inputs`` (the history row [s, d]) held forever."""
@@ -351,10 +392,10 @@ class StateSpaceMemory:
 
     def record(self, inputs: np.ndarray) -> None:
         """Step the state over an accepted step that ends at ``inputs`` (eq. 4 with h = dt)."""
-        self._state[:] = (self._transition @ self._state + self._previous_gain @ self._inputs
-                          + self._new_gain @ inputs)
-        self._inputs[:] = inputs
+        _state_space_record(self._transition, self._block_start, self._block_end, self._input_column,
+                            self._previous_gain, self._new_gain, self._state, self._inputs,
+                            np.ascontiguousarray(inputs, dtype=float), self._scratch)
 
     def stage_offsets(self, out: np.ndarray) -> None:
         """Fill ``out`` (3, 5): ``C (Φ_h z_k + Γ0_h x_k)`` for h = 0, dt/2, dt."""
-        out[:] = (self._offset_state @ self._state + self._offset_input @ self._inputs).reshape(3, self._channels)
+        _state_space_offsets(self._offset_state, self._offset_input, self._state, self._inputs, out)
