@@ -31,7 +31,8 @@ Numerics (documented choices, checked by the Kramers-Kronig test):
 The memory force integrates (1) over a fixed-length ring buffer of past velocities at the integrator's step
 points, with the trapezoidal rule, and adds the part of the history between the last step and an RK4 stage
 from the stage's own velocity. Kernels are pre-sampled at integer and half-integer multiples of the step, so
-each evaluation is one tensor contraction.
+each evaluation is one tensor contraction. With ``memory="state_space"`` a fitted state-space model of the same
+kernels takes the history's place (:mod:`.radiation_state_space`, Perez & Fossen 2008).
 """
 
 from __future__ import annotations

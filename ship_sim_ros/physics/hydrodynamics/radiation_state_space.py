@@ -21,7 +21,8 @@ re-weighted by the previous denominator), in frequencies scaled by that of the p
 peak. Unstable poles are reflected into the left half-plane and the numerator is refitted with those poles
 fixed (linear least squares again).
 
-**Order by a stated error.** The order n rises from 2 to :data:`MAX_ORDER` until, for the pair (i, j),
+**Order by a stated error.** The order n rises from 2 to :data:`MAX_ORDER` (with no more coefficients than given
+frequencies) until, for the pair (i, j),
 
     e_ij = max( ‖B̂ − B‖ / √(‖B̃_ii‖ ‖B̃_jj‖),  ‖Â − A‖ / √(‖A_ii − A∞_ii‖ ‖A_jj − A∞_jj‖) ) ≤ ε,     (3)
 
@@ -199,7 +200,8 @@ def identify_pair(omega: np.ndarray, added_mass: np.ndarray, damping: np.ndarray
         damping_scale, added_mass_scale: the denominators of (3), ``√(‖B̃_ii‖ ‖B̃_jj‖)`` and
             ``√(‖A_ii − A∞_ii‖ ‖A_jj − A∞_jj‖)``; default this pair's own norms (a diagonal pair).
         fit_error: ε of (3).
-        max_order: the highest order tried.
+        max_order: the highest order tried; at most ``(W + 1)/2``, so that the 2n − 1 coefficients are no more
+            than half the 2W real equations (a higher order would interpolate the data, not fit them).
 
     Raises:
         ValueError: no order up to ``max_order`` meets ``fit_error`` (the message gives the best reached).
@@ -213,6 +215,9 @@ def identify_pair(omega: np.ndarray, added_mass: np.ndarray, damping: np.ndarray
     frequency_scale = float(omega[peak])
     sigma = 1j * omega / frequency_scale
     values = transfer / gain_scale / sigma  # the zero at s = 0 taken out (FDI toolbox)
+    max_order = min(max_order, (omega.size + 1) // 2)
+    if max_order < 2:
+        raise ValueError(f"the state-space radiation memory needs at least 3 frequencies, found {omega.size}")
     damping_scale = damping_scale or _norm(damping_tilde)
     added_mass_scale = added_mass_scale or _norm(added_tilde)
     best: RadiationTransferFunction | None = None
