@@ -73,7 +73,7 @@ def test_fit_reproduces_added_mass_and_damping_within_the_stated_error(which, ba
     retardation = barge_retardation if which == "barge" else roro_model[0]
     omega, added, damping, a_inf, b_inf = _data(retardation)
     fits = identify_radiation(retardation, DOFS)
-    expected = {(1, 1), (2, 2), (3, 3), (4, 4), (5, 5), (1, 3), (3, 1)}  # sway-roll; the barge's yaw is its sway
+    expected = {(1, 1), (2, 2), (3, 3), (4, 4), (5, 5), (1, 3), (3, 1)}  # fore-aft symmetric: sway-roll only
     if which == "roro":
         expected |= {(1, 5), (5, 1), (3, 5), (5, 3), (2, 4), (4, 2)}
     assert set(fits) == expected
