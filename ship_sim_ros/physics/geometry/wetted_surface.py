@@ -81,9 +81,23 @@ class WetSurface:
 # lone corner is the only wet one (codes 1, 2, 4) or the only dry one (codes 3, 5, 6).
 _LONE_CORNER = np.array([0, 0, 1, 2, 2, 1, 0, 0])
 _LONE_IS_WET = np.array([False, True, True, False, True, False, False, False])
+# For the compiled loop, per code: the lone corner and the next two in the triangle's orientation, and s = ±1.
+_CUT_CORNERS = np.array([[0, 1, 2], [0, 1, 2], [1, 2, 0], [2, 0, 1], [2, 0, 1], [1, 2, 0], [0, 1, 2], [0, 1, 2]])
+_CUT_SIGN = np.where(_LONE_IS_WET, 1.0, -1.0)
 
 
-@numba.njit(cache=True)
+# Columns of the integrator's int32 triangle table (WettedSurfaceIntegrator.kernel_data's ``triangles``), rows by
+# triangle: the corners; the vertex-to-triangle incidences, 3 per row, sorted by vertex (incidence i at row i // 3,
+# column _INCIDENCES + i % 3); in the first Nv + 1 rows, the offsets of each vertex's incidences; in the first Nv
+# rows, each vertex's wetness at the previous evaluation; each triangle's wetness code at the previous evaluation.
+_INCIDENCES = 3
+_OFFSETS = 6
+_PREVIOUS_WET = 7
+_PREVIOUS_CODE = 8
+TRIANGLE_TABLE_COLUMNS = 9
+
+
+@numba.njit(cache=True, fastmath={"contract"})
 def wetted_loads(vertex_loads: np.ndarray, vertices: np.ndarray, normals: np.ndarray, areas: np.ndarray,
                   triangles: np.ndarray, submergence: np.ndarray, pressure: np.ndarray) -> np.ndarray:
     """The loads of :meth:`WettedSurfaceIntegrator.loads`, compiled (numba): one pass over vertices and triangles.
@@ -92,6 +106,13 @@ def wetted_loads(vertex_loads: np.ndarray, vertices: np.ndarray, normals: np.nda
     more than the arithmetic (60 of the 90 µs of an evaluation, profiled); the cut triangles' vectors are formed
     from the vertices on the fly, which reads far less memory than tables of them would.
 
+    Finding the cut triangles: with the integrator's triangle table (``triangles`` of
+    :attr:`WettedSurfaceIntegrator.kernel_data`, ``TRIANGLE_TABLE_COLUMNS`` columns), each triangle's wetness code
+    is kept from the previous evaluation and recomputed only for the triangles around the vertices whose wetness
+    changed (a few per time step), instead of gathering the three corners of every triangle; the codes are then
+    exactly those of the current wetness, whatever the history, so the loads do not depend on it. A plain (K, 3)
+    ``triangles`` array gathers every triangle's corners.
+
     A cut triangle adds ``s·(sub-triangle loads − share of the lone corner)`` (see
     :meth:`WettedSurfaceIntegrator.loads`). With the lone corner r0, edges e1, e2 to the next corners in the
     triangle's orientation, zero crossings at t1, t2 and corner pressures p0, p1', p2' of the sub-triangle (area
@@ -99,25 +120,54 @@ def wetted_loads(vertex_loads: np.ndarray, vertices: np.ndarray, normals: np.nda
     ``M = −(w/12)[4 Σp r0 + (p1' + Σp) t1 e1 + (p2' + Σp) t2 e2] × n``; the share of the lone corner's pressure p0
     in the assembled loads is ``−p0 [A/3 n, A/12 (r0 + r0 + r1 + r2) × n]``.
     """
-    wet = np.empty(submergence.size, dtype=np.int8)
-    wet_pressure = np.empty(submergence.size)
-    for v in range(submergence.size):
-        wet[v] = 1 if submergence[v] > 0.0 else 0
+    n_vertices = submergence.size
+    n_triangles = triangles.shape[0]
+    wet_pressure = np.empty(n_vertices)
+    for v in range(n_vertices):
         wet_pressure[v] = pressure[v] if submergence[v] > 0.0 else 0.0
     loads = np.dot(vertex_loads, wet_pressure)
-    lever = np.empty(3)
-    for c in range(triangles.shape[0]):
-        code = wet[triangles[c, 0]] + 2 * wet[triangles[c, 1]] + 4 * wet[triangles[c, 2]]
-        if code == 0 or code == 7:
-            continue
-        lone = _LONE_CORNER[code]
-        i0, i1, i2 = triangles[c, lone], triangles[c, (lone + 1) % 3], triangles[c, (lone + 2) % 3]
+    codes = np.empty(n_triangles, dtype=np.int32)
+    if triangles.shape[1] >= TRIANGLE_TABLE_COLUMNS:
+        changed = np.empty(n_vertices, dtype=np.int32)
+        n_changed = 0
+        for v in range(n_vertices):
+            wet = 1 if submergence[v] > 0.0 else 0
+            if wet != triangles[v, _PREVIOUS_WET]:
+                triangles[v, _PREVIOUS_WET] = wet
+                changed[n_changed] = v
+                n_changed += 1
+        for j in range(n_changed):
+            v = changed[j]
+            for i in range(triangles[v, _OFFSETS], triangles[v + 1, _OFFSETS]):
+                c = triangles[i // 3, _INCIDENCES + i % 3]
+                triangles[c, _PREVIOUS_CODE] = (triangles[triangles[c, 0], _PREVIOUS_WET]
+                                                + 2 * triangles[triangles[c, 1], _PREVIOUS_WET]
+                                                + 4 * triangles[triangles[c, 2], _PREVIOUS_WET])
+        for c in range(n_triangles):
+            codes[c] = triangles[c, _PREVIOUS_CODE]
+    else:
+        wet_flags = np.empty(n_vertices, dtype=np.int32)
+        for v in range(n_vertices):
+            wet_flags[v] = 1 if submergence[v] > 0.0 else 0
+        for c in range(n_triangles):
+            codes[c] = wet_flags[triangles[c, 0]] + 2 * wet_flags[triangles[c, 1]] + 4 * wet_flags[triangles[c, 2]]
+    cut = np.empty(n_triangles, dtype=np.int32)
+    n_cut = 0
+    for c in range(n_triangles):  # branch-free: the cut triangles' indices compacted into cut[:n_cut]
+        cut[n_cut] = c
+        n_cut += 1 if (codes[c] != 0) & (codes[c] != 7) else 0
+    f0 = f1 = f2 = m0 = m1 = m2 = 0.0
+    for j in range(n_cut):
+        c = cut[j]
+        code = codes[c]
+        corners = _CUT_CORNERS[code]
+        i0, i1, i2 = triangles[c, corners[0]], triangles[c, corners[1]], triangles[c, corners[2]]
         d0, p0 = submergence[i0], pressure[i0]
         t1 = d0 / (d0 - submergence[i1])
         t2 = d0 / (d0 - submergence[i2])
         p1 = p0 + t1 * (pressure[i1] - p0)
         p2 = p0 + t2 * (pressure[i2] - p0)
-        sign = 1.0 if _LONE_IS_WET[code] else -1.0
+        sign = _CUT_SIGN[code]
         area = areas[c]
         weight = sign * area * t1 * t2
         p_sum = p0 + p1 + p2
@@ -127,18 +177,45 @@ def wetted_loads(vertex_loads: np.ndarray, vertices: np.ndarray, normals: np.nda
         c1 = weight * (p1 + p_sum) * t1 / -12.0
         c2 = weight * (p2 + p_sum) * t2 / -12.0
         share_sum = share * area / 12.0
-        for j in range(3):
-            r0 = vertices[i0, j]
-            lever[j] = (c0 * r0 + c1 * (vertices[i1, j] - r0) + c2 * (vertices[i2, j] - r0)
-                        + share_sum * (vertices[i1, j] + vertices[i2, j]))
+        x0, y0, z0 = vertices[i0, 0], vertices[i0, 1], vertices[i0, 2]
+        x1, y1, z1 = vertices[i1, 0], vertices[i1, 1], vertices[i1, 2]
+        x2, y2, z2 = vertices[i2, 0], vertices[i2, 1], vertices[i2, 2]
+        lx = c0 * x0 + c1 * (x1 - x0) + c2 * (x2 - x0) + share_sum * (x1 + x2)
+        ly = c0 * y0 + c1 * (y1 - y0) + c2 * (y2 - y0) + share_sum * (y1 + y2)
+        lz = c0 * z0 + c1 * (z1 - z0) + c2 * (z2 - z0) + share_sum * (z1 + z2)
         nx, ny, nz = normals[c, 0], normals[c, 1], normals[c, 2]
-        loads[0] += force_coefficient * nx
-        loads[1] += force_coefficient * ny
-        loads[2] += force_coefficient * nz
-        loads[3] += lever[1] * nz - lever[2] * ny
-        loads[4] += lever[2] * nx - lever[0] * nz
-        loads[5] += lever[0] * ny - lever[1] * nx
+        f0 += force_coefficient * nx
+        f1 += force_coefficient * ny
+        f2 += force_coefficient * nz
+        m0 += ly * nz - lz * ny
+        m1 += lz * nx - lx * nz
+        m2 += lx * ny - ly * nx
+    loads[0] += f0
+    loads[1] += f1
+    loads[2] += f2
+    loads[3] += m0
+    loads[4] += m1
+    loads[5] += m2
     return loads
+
+
+def triangle_table(triangles: np.ndarray, n_vertices: int) -> np.ndarray:
+    """The int32 triangle table of :func:`wetted_loads` for a mesh of ``n_vertices`` (columns: see its comment).
+
+    All vertices and triangles start dry (wetness and codes 0), a consistent state. A mesh with fewer triangles
+    than ``n_vertices + 1`` (no closed mesh) gets the plain (K, 3) corners.
+    """
+    triangles = np.asarray(triangles, dtype=np.int32)
+    n_triangles = triangles.shape[0]
+    if n_triangles < n_vertices + 1:
+        return np.ascontiguousarray(triangles)
+    table = np.zeros((n_triangles, TRIANGLE_TABLE_COLUMNS), dtype=np.int32)
+    table[:, :3] = triangles
+    corners = triangles.ravel()
+    order = np.argsort(corners, kind="stable")
+    table[:, _INCIDENCES:_INCIDENCES + 3] = (order // 3).astype(np.int32).reshape(n_triangles, 3)
+    table[:n_vertices + 1, _OFFSETS] = np.concatenate(([0], np.cumsum(np.bincount(corners, minlength=n_vertices))))
+    return table
 
 
 class WettedSurfaceIntegrator:
@@ -169,7 +246,7 @@ class WettedSurfaceIntegrator:
         assembled = np.zeros((self._vertices.shape[0], 6))
         np.add.at(assembled, self._triangles.ravel(), per_corner.reshape(-1, 6))
         self._vertex_loads = np.ascontiguousarray(assembled.T)  # (6, Nv): the loads per unit vertex pressure
-        self._triangles_c = np.ascontiguousarray(self._triangles, dtype=np.int32)
+        self._triangles_c = triangle_table(self._triangles, self._vertices.shape[0])
         self._radius = float(np.sqrt((self._vertices ** 2).sum(axis=1)).max()) if self._vertices.size else 0.0
         self._normals_c = np.ascontiguousarray(self._normals, dtype=np.float64)
 
@@ -224,8 +301,10 @@ class WettedSurfaceIntegrator:
     @property
     def kernel_data(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``(vertex_loads, normals, areas, triangles)`` as the compiled :func:`wetted_loads` takes them after the
-        vertices: the (6, Nv) loads per unit vertex pressure, the (K, 3) normals, the (K,) areas and the (K, 3)
-        int32 triangles, contiguous."""
+        vertices: the (6, Nv) loads per unit vertex pressure, the (K, 3) normals, the (K,) areas and the int32
+        triangle table (:func:`triangle_table`: rows by triangle, the corners in its first 3 columns, then the
+        incidences and the wetness of the previous evaluation, which :func:`wetted_loads` updates in place),
+        contiguous. Pass the same arrays to every evaluation; they belong to this integrator."""
         return self._vertex_loads, self._normals_c, self._areas, self._triangles_c
 
     def wet_surface(self, points: np.ndarray, submergence: np.ndarray) -> WetSurface:

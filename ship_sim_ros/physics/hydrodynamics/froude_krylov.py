@@ -28,49 +28,59 @@ from ..geometry.wetted_surface import WettedSurfaceIntegrator, wetted_loads
 from ..sea.waves import (
     component_phase_constants,
     component_sums,
-    regular_wave_depth_factors,
+    regular_wave_depth_factor,
     regular_wave_phase_constant,
 )
 
 __all__ = ["FroudeKrylovRestoring"]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, fastmath={"contract"})
 def _regular_wave_loads(vertices: np.ndarray, radius: float, rotation: np.ndarray, position: np.ndarray, t: float,
                         wave: np.ndarray, rho_g: float, vertex_loads: np.ndarray, normals: np.ndarray,
                         areas: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     """Froude-Krylov and restoring loads in a regular wave (or calm sea), world positions to loads in one kernel.
 
-    ``p = ρ g (ζ − z) + ρ g ζ (F − 1)`` at each vertex (``WaveField.elevation_and_pressure``'s pressure, from
-    :func:`waves.regular_wave_depth_factors`), then :func:`wetted_loads`. The phase at a vertex is taken relative
-    to G, ``(Rᵀk)·r + θ(G)``, with θ(G) modulo 2π, so that its cosine (:func:`vector_math.vector_cos`, in a loop
-    that vectorises) sees arguments of at most ``k·radius + 2π``; ``radius`` bounds |r| over the vertices.
+    ``p = ρ g (ζ − z) + ρ g ζ (F − 1)`` at each vertex (``WaveField.elevation_and_pressure``'s pressure,
+    :func:`waves.regular_wave_depth_factor`), then :func:`wetted_loads`. The phase at a vertex is taken relative
+    to G, ``(Rᵀk)·r + θ(G)``, with θ(G) modulo 2π, so that its cosine (:func:`vector_math.vector_cos`) sees
+    arguments of at most ``k·radius + 2π``; ``radius`` bounds |r| over the vertices (libm's cosine beyond the
+    reduction's range). Each loop is branch-free arithmetic over contiguous arrays that LLVM vectorises, with
+    fused multiply-adds (``contract``: the results change by rounding only).
     """
     n = vertices.shape[0]
-    kx, ky = wave[1], wave[2]
+    a, kx, ky, k, depth, e2 = wave[0], wave[1], wave[2], wave[3], wave[6], wave[7]
     constant = regular_wave_phase_constant(t, position[0], position[1], wave)
     bx = kx * rotation[0, 0] + ky * rotation[1, 0]
     by = kx * rotation[0, 1] + ky * rotation[1, 1]
     bz = kx * rotation[0, 2] + ky * rotation[1, 2]
-    theta = np.empty(n)
+    hx, hy, hz, z_g = rotation[2, 0], rotation[2, 1], rotation[2, 2], position[2]
+    zeta = np.empty(n)
     height = np.empty(n)
     for v in range(n):
         rx, ry, rz = vertices[v, 0], vertices[v, 1], vertices[v, 2]
-        theta[v] = bx * rx + by * ry + bz * rz + constant
-        height[v] = rotation[2, 0] * rx + rotation[2, 1] * ry + rotation[2, 2] * rz + position[2]
-    zeta = np.empty(n)
-    if wave[3] * radius + 7.0 <= COS_ARGUMENT_LIMIT:
+        zeta[v] = bx * rx + by * ry + bz * rz + constant  # the phase, overwritten by ζ below
+        height[v] = hx * rx + hy * ry + hz * rz + z_g
+    if k * radius + 7.0 <= COS_ARGUMENT_LIMIT:
         for v in range(n):
-            zeta[v] = wave[0] * vector_cos(theta[v])
+            zeta[v] = a * vector_cos(zeta[v])
     else:
         for v in range(n):
-            zeta[v] = wave[0] * math.cos(theta[v])
-    factor = regular_wave_depth_factors(height, zeta, wave)
-    submergence = np.empty(n)
+            zeta[v] = a * math.cos(zeta[v])
     pressure = np.empty(n)
+    if depth == 0.0:  # the loop-invariant cases spelled out, so that each loop vectorises
+        for v in range(n):
+            pressure[v] = zeta[v] * regular_wave_depth_factor(height[v], zeta[v], k, 0.0, 0.0)
+    elif e2 == 0.0:
+        for v in range(n):
+            pressure[v] = zeta[v] * regular_wave_depth_factor(height[v], zeta[v], k, depth, 0.0)
+    else:
+        for v in range(n):
+            pressure[v] = zeta[v] * regular_wave_depth_factor(height[v], zeta[v], k, depth, e2)
+    submergence = height  # reused in place: ζ − z
     for v in range(n):
         submergence[v] = zeta[v] - height[v]
-        pressure[v] = ((zeta[v] - height[v]) + zeta[v] * factor[v]) * rho_g
+        pressure[v] = (submergence[v] + pressure[v]) * rho_g
     return wetted_loads(vertex_loads, vertices, normals, areas, triangles, submergence, pressure)
 
 

@@ -78,30 +78,39 @@ def regular_wave_phase_constant(t: float, x0: float, y0: float, parameters: np.n
     return component_phase(parameters[5], parameters[4], parameters[1], parameters[2], t, x0, y0)
 
 
+@numba.njit(inline="always")
+def regular_wave_depth_factor(z: float, zeta: float, k: float, depth: float, e2: float) -> float:
+    """``F(z_s) − 1`` of one component at height z under elevation ζ (module docstring; scalar, inlined).
+
+    ``F − 1 = [expm1(k z_s) + e2 expm1(−k z_s)]/(1 + e2)`` at the Wheeler-stretched height z_s (depth 0: deep
+    water, z_s = z − ζ), e2 = 0 where the sea-bed image term is dropped. Arithmetic only (:mod:`.vector_math`), so
+    that a loop over points that calls it vectorises; the branches are loop-invariant.
+    """
+    arg = k * (z - zeta) if depth == 0.0 else k * ((z - zeta) * (depth / (depth + zeta)))
+    factor = vector_expm1(arg)
+    if e2 != 0.0:
+        factor = (factor + e2 * vector_expm1(-arg)) / (1.0 + e2)
+    return factor
+
+
 @numba.njit(cache=True)
 def regular_wave_depth_factors(z: np.ndarray, zeta: np.ndarray, parameters: np.ndarray) -> np.ndarray:
-    """``F(z_s) − 1`` of one component at heights z under elevations ζ (flat arrays; module docstring).
+    """:func:`regular_wave_depth_factor` at flat arrays of heights z under elevations ζ.
 
     ``parameters`` is :meth:`WaveField.regular_parameters`: ``[a, k cos β, k sin β, k, ω, ε, h (0: deep), e2]``
-    with ``e2 = exp(−2kh)`` where the sea-bed image term is kept (0 otherwise), so that
-    ``F − 1 = [expm1(k z_s) + e2 expm1(−k z_s)]/(1 + e2)`` and z_s the Wheeler-stretched height. The loops are
-    branch-free so that they vectorise (:mod:`.vector_math`).
+    with ``e2 = exp(−2kh)`` where the sea-bed image term is kept (0 otherwise).
     """
-    n = z.size
     k, depth, e2 = parameters[3], parameters[6], parameters[7]
-    arg = np.empty(n)
-    if depth == 0.0:
-        for i in range(n):
-            arg[i] = k * (z[i] - zeta[i])
+    factor = np.empty(z.size)
+    if depth == 0.0:  # the loop-invariant cases spelled out, so that each loop vectorises
+        for i in range(z.size):
+            factor[i] = regular_wave_depth_factor(z[i], zeta[i], k, 0.0, 0.0)
+    elif e2 == 0.0:
+        for i in range(z.size):
+            factor[i] = regular_wave_depth_factor(z[i], zeta[i], k, depth, 0.0)
     else:
-        for i in range(n):
-            arg[i] = k * ((z[i] - zeta[i]) * (depth / (depth + zeta[i])))
-    factor = np.empty(n)
-    for i in range(n):
-        factor[i] = vector_expm1(arg[i])
-    if e2 != 0.0:
-        for i in range(n):
-            factor[i] = (factor[i] + e2 * vector_expm1(-arg[i])) / (1.0 + e2)
+        for i in range(z.size):
+            factor[i] = regular_wave_depth_factor(z[i], zeta[i], k, depth, e2)
     return factor
 
 
