@@ -114,3 +114,28 @@ def test_integrator_loads_do_not_depend_on_the_order_of_evaluations(roro):
         assert np.array_equal(first, second)
         assert np.array_equal(first, fresh)
         assert np.array_equal(first, plain)
+
+
+def test_loads_along_a_slow_motion_equal_a_fresh_integrators(roro):
+    """Small motions between evaluations (RK4 stages) change the wetness of a few vertices, whose triangles alone are
+    re-coded: the loads stay bit for bit those of a fresh integrator."""
+    waves = SEAS["regular deep"]()
+    model = FroudeKrylovRestoring(roro.body_mesh(), waves, roro.rho)
+    state = np.zeros(12)
+    state[2] = HydrostaticModel(roro).equilibrium().z
+    n_changes = []
+    previous = None
+    for step in range(40):
+        t = 0.0125 * step
+        state[2] += 0.01 * math.sin(0.3 * step)
+        state[3] = 0.2 * math.sin(0.05 * step)
+        state[4] = 0.01 * math.cos(0.07 * step)
+        loads = model.force(state, t)
+        fresh = FroudeKrylovRestoring(roro.body_mesh(), waves, roro.rho).force(state, t)
+        assert np.array_equal(loads, fresh)
+        _, submergence = _reference_loads(model.integrator, waves, state, t, roro.rho)
+        if previous is not None:
+            n_changes.append(int(np.count_nonzero((submergence > 0.0) != (previous > 0.0))))
+        previous = submergence
+    changes = np.array(n_changes)
+    assert changes.max() > 0 and 8 * changes.max() <= submergence.size  # the few-vertices path is the one tested

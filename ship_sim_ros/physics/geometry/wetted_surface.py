@@ -97,6 +97,13 @@ _PREVIOUS_CODE = 8
 TRIANGLE_TABLE_COLUMNS = 9
 
 
+@numba.njit(inline="always")
+def _table_code(table: np.ndarray, c: int) -> int:
+    """Triangle c's wetness code from the wetness stored in the triangle table."""
+    return (table[table[c, 0], _PREVIOUS_WET] + 2 * table[table[c, 1], _PREVIOUS_WET]
+            + 4 * table[table[c, 2], _PREVIOUS_WET])
+
+
 @numba.njit(cache=True, fastmath={"contract"})
 def wetted_loads(vertex_loads: np.ndarray, vertices: np.ndarray, normals: np.ndarray, areas: np.ndarray,
                   triangles: np.ndarray, submergence: np.ndarray, pressure: np.ndarray) -> np.ndarray:
@@ -136,13 +143,15 @@ def wetted_loads(vertex_loads: np.ndarray, vertices: np.ndarray, normals: np.nda
                 triangles[v, _PREVIOUS_WET] = wet
                 changed[n_changed] = v
                 n_changed += 1
-        for j in range(n_changed):
-            v = changed[j]
-            for i in range(triangles[v, _OFFSETS], triangles[v + 1, _OFFSETS]):
-                c = triangles[i // 3, _INCIDENCES + i % 3]
-                triangles[c, _PREVIOUS_CODE] = (triangles[triangles[c, 0], _PREVIOUS_WET]
-                                                + 2 * triangles[triangles[c, 1], _PREVIOUS_WET]
-                                                + 4 * triangles[triangles[c, 2], _PREVIOUS_WET])
+        if 8 * n_changed > n_vertices:  # a new waterline (another caller's pose): every code afresh
+            for c in range(n_triangles):
+                triangles[c, _PREVIOUS_CODE] = _table_code(triangles, c)
+        else:  # only the triangles around the vertices whose wetness changed
+            for j in range(n_changed):
+                v = changed[j]
+                for i in range(triangles[v, _OFFSETS], triangles[v + 1, _OFFSETS]):
+                    c = triangles[i // 3, _INCIDENCES + i % 3]
+                    triangles[c, _PREVIOUS_CODE] = _table_code(triangles, c)
         for c in range(n_triangles):
             codes[c] = triangles[c, _PREVIOUS_CODE]
     else:
