@@ -1,9 +1,10 @@
 """Cost of the nonlinear Froude-Krylov kernels and of the 5-DOF step for the SSPA 2733 ro-ro (41 sections).
 
 Prints microseconds per call of the compiled kernels (``_regular_wave_loads``, ``_irregular_wave_loads``) and of
-one RK4 step (3 DOF blocked), and with ``--steps`` the 5-DOF steps of the bench cases (a) and (b)
-(:func:`ship_sim_ros.bench.real_time_factor`). The seas are those of the bench cases: (a) a regular beam wave
-ζa 1.5 m, ω 0.55 rad/s; (b) a 100-component short-crested JONSWAP sea, Hs 3 m, Tp 10 s, beam, s = 10. The kernel is
+one RK4 step (3 DOF blocked), and with ``--steps`` the 5-DOF steps of the bench cases (a) and (b) (the model of
+:func:`ship_sim_ros.bench.real_time_factor`, in CPU time). The seas are those of the bench cases: (a) a regular
+beam wave ζa 1.5 m, ω 0.55 rad/s; (b) a 100-component short-crested JONSWAP sea, Hs 3 m, Tp 10 s, beam, s = 10.
+The kernel is
 timed on the ship at its equilibrium heeled 3°, the clock advancing by a quarter of a 0.05 s step per call so that
 the waterline moves as between RK4 stages. Times are thread CPU times (other processes on the machine do not
 count) and the best of several batches.
@@ -11,7 +12,7 @@ count) and the best of several batches.
 ``--ab OTHER_TREE`` alternates runs of this script between this checkout and another (PYTHONPATH), e.g. the
 baseline commit, and prints each tree's best: the machine drifts, so compare only alternated runs.
 
-    python benchmarks/bench_froude_krylov.py [--json] [--steps] [--ab /work/wt/base [--rounds 3]]
+    python benchmarks/bench_froude_krylov.py [--json] [--steps] [--ab OTHER_TREE [--rounds 3] [--other-cache DIR]]
 """
 
 from __future__ import annotations
@@ -52,6 +53,24 @@ def _bench_sea(name: str):
     return irregular_sea("jonswap", 3.0, 10.0, math.radians(90.0), spreading_s=10.0, n_components=100, seed=1)
 
 
+def _bench_case_step(ship, sea: str, n_steps: int = 400) -> float:
+    """CPU time [s] of one 5-DOF step of bench case (a) or (b): the model, state and autopilot of
+    :func:`ship_sim_ros.bench.real_time_factor`, timed in thread CPU time (best of 3 batches) after its warm-up."""
+    from ship_sim_ros.io.cache import default_cache_directory
+    from ship_sim_ros.physics.common.kinematics import initial_state
+    from ship_sim_ros.physics.control.autopilot import AutopilotController, HeadingAutopilot
+    from ship_sim_ros.physics.dynamics.assembly import build_model
+    from ship_sim_ros.physics.dynamics.rigid_body import Simulation
+
+    speed, dt = ship.speed_from_froude(0.21), 0.05
+    built = build_model(ship, _bench_sea(sea), speed, dt, "5dof", cache_dir=default_cache_directory())
+    simulation = Simulation(built.dynamics, initial_state(built.equilibrium, speed=speed), dt=dt,
+                            controllers=[AutopilotController(HeadingAutopilot(), built.rudder)])
+    for _ in range(int(10.0 / dt)):
+        simulation.step()
+    return _best_cpu_time(simulation.step, 3, n_steps)
+
+
 def measure(steps: bool = False) -> dict:
     from ship_sim_ros.io.ship_file import load_ship
     from ship_sim_ros.physics.common.kinematics import rotation_matrix
@@ -88,21 +107,22 @@ def measure(steps: bool = False) -> dict:
             "rk4_step_us": 1e6 * _best_cpu_time(sim.step, 5, number // 2),
         }
         if steps:
-            from ship_sim_ros.bench import real_time_factor
-
-            results[name]["bench_step_us"] = real_time_factor(name)["step_us"]
+            results[name]["bench_step_us"] = 1e6 * _bench_case_step(ship, name)
     results["vertices"] = int(fk.integrator.vertices.shape[0])
     results["triangles"] = int(fk.integrator.mesh.triangles.shape[0])
     return results
 
 
-def _alternate(other: Path, rounds: int, steps: bool) -> dict:
-    """Best of ``rounds`` alternated runs of :func:`measure` in this tree and in ``other``."""
+def _alternate(other: Path, rounds: int, steps: bool, other_cache: Path | None) -> dict:
+    """Best of ``rounds`` alternated runs of :func:`measure` in this tree and in ``other`` (with its own
+    ``SHIP_SIM_CACHE`` when ``other_cache`` is given)."""
     trees = {"this": ROOT, "other": other.resolve()}
     best: dict = {}
     for _ in range(rounds):
         for label, tree in trees.items():
             environment = dict(os.environ, PYTHONPATH=str(tree))
+            if label == "other" and other_cache is not None:
+                environment["SHIP_SIM_CACHE"] = str(other_cache)
             command = [sys.executable, str(Path(__file__).resolve()), "--json"] + (["--steps"] if steps else [])
             run = json.loads(subprocess.run(command, env=environment, check=True, capture_output=True,
                                             text=True).stdout)
@@ -119,9 +139,10 @@ def main() -> None:
     parser.add_argument("--steps", action="store_true", help="also the 5-DOF steps of bench cases (a) and (b)")
     parser.add_argument("--ab", type=Path, metavar="OTHER_TREE", help="alternate with another checkout")
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--other-cache", type=Path, help="SHIP_SIM_CACHE of the other tree")
     args = parser.parse_args()
     if args.ab is not None:
-        results = _alternate(args.ab, args.rounds, args.steps)
+        results = _alternate(args.ab, args.rounds, args.steps, args.other_cache)
         if args.json:
             print(json.dumps(results, indent=2))
             return
