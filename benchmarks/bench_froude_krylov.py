@@ -4,10 +4,9 @@ Prints microseconds per call of the compiled kernels (``_regular_wave_loads``, `
 one RK4 step (3 DOF blocked), and with ``--steps`` the 5-DOF steps of the bench cases (a) and (b) (the model of
 :func:`ship_sim_ros.bench.real_time_factor`, in CPU time). The seas are those of the bench cases: (a) a regular
 beam wave ζa 1.5 m, ω 0.55 rad/s; (b) a 100-component short-crested JONSWAP sea, Hs 3 m, Tp 10 s, beam, s = 10.
-The kernel is
-timed on the ship at its equilibrium heeled 3°, the clock advancing by a quarter of a 0.05 s step per call so that
-the waterline moves as between RK4 stages. Times are thread CPU times (other processes on the machine do not
-count) and the best of several batches.
+The kernel is timed on the ship at its equilibrium heeled 3°, the clock advancing by a quarter of a 0.05 s step
+per call so that the waterline moves as between RK4 stages. Times are thread CPU times (other processes on the
+machine do not count) and the best of several batches.
 
 ``--ab OTHER_TREE`` alternates runs of this script between this checkout and another (PYTHONPATH), e.g. the
 baseline commit, and prints each tree's best: the machine drifts, so compare only alternated runs.
