@@ -46,7 +46,7 @@ def _regular_wave_loads(vertices: np.ndarray, radius: float, rotation: np.ndarra
     to G, ``(Rᵀk)·r + θ(G)``, with θ(G) modulo 2π, so that its cosine (:func:`vector_math.vector_cos`) sees
     arguments of at most ``k·radius + 2π``; ``radius`` bounds |r| over the vertices (libm's cosine beyond the
     reduction's range). Each loop is branch-free arithmetic over contiguous arrays that LLVM vectorises, with
-    fused multiply-adds (``contract``: the results change by rounding only).
+    fused multiply-adds (``contract``: the results change by rounding only). A calm sea (a = 0) skips the wave terms.
     """
     n = vertices.shape[0]
     a, kx, ky, k, depth, e2 = wave[0], wave[1], wave[2], wave[3], wave[6], wave[7]
@@ -61,6 +61,13 @@ def _regular_wave_loads(vertices: np.ndarray, radius: float, rotation: np.ndarra
         rx, ry, rz = vertices[v, 0], vertices[v, 1], vertices[v, 2]
         zeta[v] = bx * rx + by * ry + bz * rz + constant  # the phase, overwritten by ζ below
         height[v] = hx * rx + hy * ry + hz * rz + z_g
+    submergence = height  # reused in place: ζ − z
+    if a == 0.0:  # calm water: p = −ρ g z
+        pressure = np.empty(n)
+        for v in range(n):
+            submergence[v] = -height[v]
+            pressure[v] = submergence[v] * rho_g
+        return wetted_loads(vertex_loads, vertices, normals, areas, triangles, submergence, pressure)
     if k * radius + 7.0 <= COS_ARGUMENT_LIMIT:
         for v in range(n):
             zeta[v] = a * vector_cos(zeta[v])
@@ -68,7 +75,7 @@ def _regular_wave_loads(vertices: np.ndarray, radius: float, rotation: np.ndarra
         for v in range(n):
             zeta[v] = a * math.cos(zeta[v])
     pressure = np.empty(n)
-    if depth == 0.0:  # the loop-invariant cases spelled out, so that each loop vectorises
+    if depth == 0.0:  # the cases of waves.regular_wave_depth_factors, inlined here to fuse the multiply-adds
         for v in range(n):
             pressure[v] = zeta[v] * regular_wave_depth_factor(height[v], zeta[v], k, 0.0, 0.0)
     elif e2 == 0.0:
@@ -77,7 +84,6 @@ def _regular_wave_loads(vertices: np.ndarray, radius: float, rotation: np.ndarra
     else:
         for v in range(n):
             pressure[v] = zeta[v] * regular_wave_depth_factor(height[v], zeta[v], k, depth, e2)
-    submergence = height  # reused in place: ζ − z
     for v in range(n):
         submergence[v] = zeta[v] - height[v]
         pressure[v] = (submergence[v] + pressure[v]) * rho_g
