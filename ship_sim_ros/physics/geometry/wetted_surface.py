@@ -104,6 +104,20 @@ def _table_code(table: np.ndarray, c: int) -> int:
             + 4 * table[table[c, 2], _PREVIOUS_WET])
 
 
+@numba.njit(inline="always")
+def _compact_cut_triangles(codes: np.ndarray, cut: np.ndarray, cut_codes: np.ndarray) -> int:
+    """The indices and codes of the cut triangles (codes 1 to 6) into ``cut``, ``cut_codes``; their number.
+
+    Branch-free: every index is written and the count advances only for a cut triangle."""
+    n_cut = 0
+    for c in range(codes.size):
+        code = codes[c]
+        cut[n_cut] = c
+        cut_codes[n_cut] = code
+        n_cut += 1 if (code != 0) & (code != 7) else 0
+    return n_cut
+
+
 @numba.njit(cache=True, fastmath={"contract"})
 def wetted_loads(vertex_loads: np.ndarray, vertices: np.ndarray, normals: np.ndarray, areas: np.ndarray,
                   triangles: np.ndarray, submergence: np.ndarray, pressure: np.ndarray) -> np.ndarray:
@@ -133,7 +147,8 @@ def wetted_loads(vertex_loads: np.ndarray, vertices: np.ndarray, normals: np.nda
     for v in range(n_vertices):
         wet_pressure[v] = pressure[v] if submergence[v] > 0.0 else 0.0
     loads = np.dot(vertex_loads, wet_pressure)
-    codes = np.empty(n_triangles, dtype=np.int32)
+    cut = np.empty(n_triangles, dtype=np.int32)
+    cut_codes = np.empty(n_triangles, dtype=np.int32)
     if triangles.shape[1] >= TRIANGLE_TABLE_COLUMNS:
         changed = np.empty(n_vertices, dtype=np.int32)
         n_changed = 0
@@ -152,23 +167,19 @@ def wetted_loads(vertex_loads: np.ndarray, vertices: np.ndarray, normals: np.nda
                 for i in range(triangles[v, _OFFSETS], triangles[v + 1, _OFFSETS]):
                     c = triangles[i // 3, _INCIDENCES + i % 3]
                     triangles[c, _PREVIOUS_CODE] = _table_code(triangles, c)
-        for c in range(n_triangles):
-            codes[c] = triangles[c, _PREVIOUS_CODE]
+        n_cut = _compact_cut_triangles(triangles[:, _PREVIOUS_CODE], cut, cut_codes)
     else:
         wet_flags = np.empty(n_vertices, dtype=np.int32)
         for v in range(n_vertices):
             wet_flags[v] = 1 if submergence[v] > 0.0 else 0
+        plain_codes = np.empty(n_triangles, dtype=np.int32)
         for c in range(n_triangles):
-            codes[c] = wet_flags[triangles[c, 0]] + 2 * wet_flags[triangles[c, 1]] + 4 * wet_flags[triangles[c, 2]]
-    cut = np.empty(n_triangles, dtype=np.int32)
-    n_cut = 0
-    for c in range(n_triangles):  # branch-free: the cut triangles' indices compacted into cut[:n_cut]
-        cut[n_cut] = c
-        n_cut += 1 if (codes[c] != 0) & (codes[c] != 7) else 0
+            plain_codes[c] = (wet_flags[triangles[c, 0]] + 2 * wet_flags[triangles[c, 1]]
+                              + 4 * wet_flags[triangles[c, 2]])
+        n_cut = _compact_cut_triangles(plain_codes, cut, cut_codes)
     f0 = f1 = f2 = m0 = m1 = m2 = 0.0
     for j in range(n_cut):
-        c = cut[j]
-        code = codes[c]
+        c, code = cut[j], cut_codes[j]
         corners = _CUT_CORNERS[code]
         i0, i1, i2 = triangles[c, corners[0]], triangles[c, corners[1]], triangles[c, corners[2]]
         d0, p0 = submergence[i0], pressure[i0]
