@@ -142,19 +142,18 @@ def main() -> None:
     args = parser.parse_args()
     if args.ab is not None:
         results = _alternate(args.ab, args.rounds, args.steps, args.other_cache)
-        if args.json:
-            print(json.dumps(results, indent=2))
-            return
+    else:
+        results = measure(args.steps)
+    if args.json:
+        print(json.dumps(results, indent=2))
+        return
+    if args.ab is not None:
         print(f"best of {args.rounds} alternated runs; this = {results['trees']['this']},"
               f" other = {results['trees']['other']}")
         for name in BENCH_SEAS:
             for key in results["this"][name]:
                 this, other = results["this"][name][key], results["other"][name][key]
                 print(f"  {name:9s} {key:14s} this {this:8.1f} us   other {other:8.1f} us   x{other / this:5.2f}")
-        return
-    results = measure(args.steps)
-    if args.json:
-        print(json.dumps(results, indent=2))
         return
     print(f"{results['ship']}: {results['sections']} sections, {results['vertices']} vertices,"
           f" {results['triangles']} triangles")
