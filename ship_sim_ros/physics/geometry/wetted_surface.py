@@ -10,6 +10,11 @@ The integral is exact for a pressure that is linear over each triangle: fully we
 one precomputed (6 × vertices) matrix, and the few triangles that the waterline cuts are clipped exactly where
 the linearly interpolated submergence vanishes. For calm water the pressure is linear in depth, so the
 hydrostatics of a polyhedral hull (a box, say) are exact at any mesh resolution.
+
+The cut triangles are found from each triangle's wetness code, which the integrator's triangle table keeps between
+evaluations and updates only around the vertices whose wetness changed (:func:`wetted_loads`): the table is
+mutable state of the integrator, always consistent with the last evaluation, so the loads never depend on the order
+of evaluations.
 """
 
 from __future__ import annotations
