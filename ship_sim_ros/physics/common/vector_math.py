@@ -38,7 +38,8 @@ from numba.core import types
 from numba.extending import intrinsic, overload
 
 __all__ = ["COS_ARGUMENT_LIMIT", "COS_ARGUMENT_LIMIT_32", "vector_cos", "vector_expm1", "vector_cos32",
-           "vector_expm1_32", "cos_of", "expm1_of", "cos_array", "expm1_array"]
+           "vector_expm1_32", "cos_of", "expm1_of", "cos_array", "expm1_array", "EXPM1_IN_RANGE_LIMIT",
+           "expm1_in_range_of"]
 
 COS_ARGUMENT_LIMIT = 1.6e6
 """Largest |x| for which :func:`vector_cos`'s range reduction is exact."""
@@ -97,9 +98,15 @@ def _float_from_bits(typingctx, bits):
 @numba.njit(inline="always")
 def vector_expm1(x: float) -> float:
     """``e^x − 1`` within 2 ulp, branch-free arithmetic (module docstring); inf above 709.78, −1 below −745."""
-    clamped = min(max(x, -745.0), 709.0)
-    k = math.floor(clamped * _INV_LN2 + 0.5)
-    r = (clamped - k * _LN2_HI) - k * _LN2_LO
+    value = _expm1_in_range(min(max(x, -745.0), 709.0))
+    return math.inf if x > _EXPM1_OVERFLOW else value
+
+
+@numba.njit(inline="always")
+def _expm1_in_range(x: float) -> float:
+    """:func:`vector_expm1` for −745 ≤ x ≤ 709, where its clamping and overflow test change nothing."""
+    k = math.floor(x * _INV_LN2 + 0.5)
+    r = (x - k * _LN2_HI) - k * _LN2_LO
     p = _EXPM1_TAYLOR[12]
     for i in range(11, -1, -1):
         p = p * r + _EXPM1_TAYLOR[i]
@@ -108,8 +115,7 @@ def vector_expm1(x: float) -> float:
     exponent = np.int64(k)
     half = exponent >> 1
     scale = _float_from_bits((half + 1023) << 52) * _float_from_bits((exponent - half + 1023) << 52)
-    value = scale * p + (scale - 1.0)
-    return math.inf if x > _EXPM1_OVERFLOW else value
+    return scale * p + (scale - 1.0)
 
 
 _F32 = np.float32
@@ -142,17 +148,22 @@ def vector_cos32(x: np.float32) -> np.float32:
 @numba.njit(inline="always")
 def vector_expm1_32(x: np.float32) -> np.float32:
     """float32 ``e^x − 1``, branch-free arithmetic (module docstring); inf above 88.72, −1 below −87."""
-    clamped = min(max(x, _F32(-87.0)), _F32(88.0))
-    k = np.floor(clamped * _INV_LN2_32 + _F32(0.5))
-    r = (clamped - k * _LN2_HI_32) - k * _LN2_LO_32
+    value = _expm1_32_in_range(min(max(x, _F32(-87.0)), _F32(88.0)))
+    return _F32(math.inf) if x > _F32(88.72) else value
+
+
+@numba.njit(inline="always")
+def _expm1_32_in_range(x: np.float32) -> np.float32:
+    """:func:`vector_expm1_32` for −87 ≤ x ≤ 88, where its clamping and overflow test change nothing."""
+    k = np.floor(x * _INV_LN2_32 + _F32(0.5))
+    r = (x - k * _LN2_HI_32) - k * _LN2_LO_32
     p = _EXPM1_TAYLOR_32[5]
     for i in range(4, -1, -1):
         p = p * r + _EXPM1_TAYLOR_32[i]
     p = r + r * r * p
     # float32 -> int32 converts 8 lanes at once; numba widens the sum to int64, cut back to the int32 bits.
     scale = _float_from_bits(np.int32((np.int32(k) + 127) << 23))
-    value = scale * p + (scale - _F32(1.0))
-    return _F32(math.inf) if x > _F32(88.72) else value
+    return scale * p + (scale - _F32(1.0))
 
 
 def cos_of(x):
@@ -177,6 +188,23 @@ def _expm1_of(x):
     if x == types.float32:
         return lambda x: vector_expm1_32(x)
     return lambda x: vector_expm1(x)
+
+
+EXPM1_IN_RANGE_LIMIT = 87.0
+"""|x| up to which :func:`expm1_in_range_of` equals :func:`expm1_of` (in both precisions)."""
+
+
+def expm1_in_range_of(x):
+    """:func:`expm1_of` for ``|x| ≤ EXPM1_IN_RANGE_LIMIT``, without its clamping (fewer operations, the same
+    values there; compiled only)."""
+    raise NotImplementedError("expm1_in_range_of is for compiled code")
+
+
+@overload(expm1_in_range_of)
+def _expm1_in_range_of(x):
+    if x == types.float32:
+        return lambda x: _expm1_32_in_range(x)
+    return lambda x: _expm1_in_range(x)
 
 
 @numba.njit(cache=True)

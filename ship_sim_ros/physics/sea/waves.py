@@ -47,7 +47,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..common.constants import GRAVITY
-from ..common.vector_math import cos_array, cos_of, expm1_of, vector_expm1
+from ..common.vector_math import EXPM1_IN_RANGE_LIMIT, cos_array, cos_of, expm1_in_range_of, expm1_of, vector_expm1
 
 __all__ = ["WaveField", "component_phase", "encounter_frequency", "encounter_frequency_from_velocity", "wavenumber"]
 
@@ -153,6 +153,13 @@ def component_sums(kx: np.ndarray, ky: np.ndarray, phase: np.ndarray, amplitude:
     cosines = np.empty(n, dtype=kx.dtype)
     working = np.zeros(1, dtype=kx.dtype)  # a zero of, and casts to, the working precision
     zero = working[0]
+    # For |z_s| ≤ EXPM1_IN_RANGE_LIMIT / k_bound (136 m for k up to 0.64 rad/m) no argument of expm1 reaches its
+    # clamps, and the unclamped form gives the same values with fewer operations (the loops may vectorise their
+    # sums in another order: rounding only, as with reassoc).
+    k_bound = 0.0
+    for i in range(n):
+        k_bound = max(k_bound, abs(float(k[i])), abs(float(k_far[i])))
+    k_bound *= 1.0 + 1e-6  # the float32 product k z_s rounds up by less than this
     for p in range(n_points):
         xp, yp = x[p], y[p]
         zeta = zero
@@ -168,13 +175,21 @@ def component_sums(kx: np.ndarray, ky: np.ndarray, phase: np.ndarray, amplitude:
         working[0] = stretched
         zs = working[0]
         correction = zero
-        if has_far:
+        if not k_bound * abs(stretched) <= EXPM1_IN_RANGE_LIMIT:  # the clamped expm1, rarely needed
+            if has_far:
+                for i in range(n):
+                    correction += cosines[i] * (weight_near[i] * expm1_of(k[i] * zs)
+                                                + weight_far[i] * expm1_of(k_far[i] * zs))
+            else:
+                for i in range(n):
+                    correction += amplitude[i] * cosines[i] * expm1_of(k[i] * zs)
+        elif has_far:
             for i in range(n):
-                correction += cosines[i] * (weight_near[i] * expm1_of(k[i] * zs)
-                                            + weight_far[i] * expm1_of(k_far[i] * zs))
+                correction += cosines[i] * (weight_near[i] * expm1_in_range_of(k[i] * zs)
+                                            + weight_far[i] * expm1_in_range_of(k_far[i] * zs))
         else:
             for i in range(n):
-                correction += amplitude[i] * cosines[i] * expm1_of(k[i] * zs)
+                correction += amplitude[i] * cosines[i] * expm1_in_range_of(k[i] * zs)
         correction_out[p] = correction
     return zeta_out, correction_out
 
