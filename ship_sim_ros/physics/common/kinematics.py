@@ -15,6 +15,19 @@ import numpy as np
 
 __all__ = [
     "STATE_SIZE",
+    "X",
+    "Y",
+    "Z",
+    "ROLL",
+    "PITCH",
+    "YAW",
+    "VELOCITY",
+    "SURGE_VELOCITY",
+    "SWAY_VELOCITY",
+    "HEAVE_VELOCITY",
+    "ROLL_RATE",
+    "PITCH_RATE",
+    "YAW_RATE",
     "POSITION",
     "ATTITUDE",
     "LINEAR_VELOCITY",
@@ -29,6 +42,14 @@ __all__ = [
 ]
 
 STATE_SIZE = 12
+# Named indices of the 12-state [x, y, z, φ, θ, ψ, u, v, w, p, q, r]: plain integers, so that compiled (numba)
+# kernels read them as constants.
+X, Y, Z = 0, 1, 2
+ROLL, PITCH, YAW = 3, 4, 5
+VELOCITY = 6
+"""The first index of the body velocities ν = [u, v, w, p, q, r] (``state[VELOCITY + j]`` is DOF j's)."""
+SURGE_VELOCITY, SWAY_VELOCITY, HEAVE_VELOCITY = 6, 7, 8
+ROLL_RATE, PITCH_RATE, YAW_RATE = 9, 10, 11
 POSITION = slice(0, 3)
 ATTITUDE = slice(3, 6)
 LINEAR_VELOCITY = slice(6, 9)
@@ -98,13 +119,13 @@ def initial_state(equilibrium: _Floating | None = None, *, speed: float = 0.0, h
     """
     state = np.zeros(STATE_SIZE)
     if equilibrium is not None:
-        state[2], state[3], state[4] = equilibrium.z, equilibrium.roll, equilibrium.pitch
+        state[Z], state[ROLL], state[PITCH] = equilibrium.z, equilibrium.roll, equilibrium.pitch
     if heave:
-        state[2] += heave
+        state[Z] += heave
     if roll:
-        state[3] += roll
+        state[ROLL] += roll
     if pitch:
-        state[4] += pitch
-    state[5] = heading
-    state[6] = speed
+        state[PITCH] += pitch
+    state[YAW] = heading
+    state[SURGE_VELOCITY] = speed
     return state

@@ -16,13 +16,14 @@ Ikeda's curve at the run's speed and roll frequency (:class:`.ikeda.IkedaRollDam
 from __future__ import annotations
 
 import math
-from collections import deque
 from collections.abc import Callable
 
+import numba
 import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import nnls
 
+from ..common.kinematics import ROLL, ROLL_RATE
 from ..vessel.ship import RollDampingSpecification, Ship
 from .ikeda import IkedaRollDamping
 
@@ -47,6 +48,75 @@ def fit_quadratic_damping(omega: float, amplitudes: ArrayLike, equivalent: Array
     design = np.stack([np.ones_like(phi), 8.0 / (3.0 * math.pi) * omega * phi], axis=1)
     (b1, b2), _ = nnls(design, b_eq)
     return float(b1), float(b2)
+
+
+_RESTART_TOLERANCE = 1e-12
+"""A call earlier than the newest stored time by more than this [s] starts a new run (the history is cleared)."""
+
+
+@numba.njit(cache=True)
+def tracked_roll_amplitude(phi: float, p: float, t: float, omega: float, window: float, times: np.ndarray,
+                           envelopes: np.ndarray, ring: np.ndarray) -> float:
+    """The roll amplitude ``φ_a = max(e)`` over the window, of :class:`RollDampingForce` (compiled, numba).
+
+    ``e = sqrt(φ² + (p/ω)²)``; the history is a monotonic queue (envelopes decreasing from the oldest) kept in the
+    ring buffer ``times``/``envelopes`` of capacity ``times.size``, ``ring = [first, count]``; appending to a full
+    buffer drops its oldest entry.
+    """
+    capacity = times.size
+    envelope = math.hypot(phi, p / omega)
+    first, count = ring[0], ring[1]
+    if count and t < times[(first + count - 1) % capacity] - _RESTART_TOLERANCE:
+        count = 0
+    if count == 0 or t > times[(first + count - 1) % capacity]:
+        # Entries that a newer, larger envelope outlives can never be the window's maximum.
+        while count and envelopes[(first + count - 1) % capacity] <= envelope:
+            count -= 1
+        if count == capacity:
+            first = (first + 1) % capacity
+            count -= 1
+        last = (first + count) % capacity
+        times[last] = t
+        envelopes[last] = envelope
+        count += 1
+    while count and t - times[first] > window:
+        first = (first + 1) % capacity
+        count -= 1
+    ring[0], ring[1] = first, count
+    if count == 0:
+        return envelope
+    return max(envelope, envelopes[first])
+
+
+@numba.njit(cache=True)
+def roll_damping_moment(state: np.ndarray, t: float, equivalent_mode: bool, b1: float, b2: float, omega: float,
+                        window: float, amplitudes: np.ndarray, equivalent: np.ndarray, times: np.ndarray,
+                        envelopes: np.ndarray, ring: np.ndarray) -> float:
+    """``K = −B_eq(φ_a) p`` (``equivalent_mode``, φ_a by :func:`tracked_roll_amplitude`) or ``−(B1 p + B2 p|p|)``:
+    the compiled body of :meth:`RollDampingForce.force`, with :meth:`RollDampingForce.kernel_arguments`."""
+    p = state[ROLL_RATE]
+    if equivalent_mode:
+        amplitude = tracked_roll_amplitude(state[ROLL], p, t, omega, window, times, envelopes, ring)
+        return -np.interp(amplitude, amplitudes, equivalent) * p
+    return -(b1 * p + b2 * p * abs(p))
+
+
+class _EnvelopeHistory:
+    """The amplitude tracker's ring buffer (:func:`tracked_roll_amplitude`): ``len()`` is the stored count."""
+
+    def __init__(self, capacity: int) -> None:
+        self.times = np.zeros(capacity)
+        self.envelopes = np.zeros(capacity)
+        self.ring = np.zeros(2, dtype=np.int64)
+
+    def __len__(self) -> int:
+        return int(self.ring[1])
+
+    def oldest_envelope(self) -> float:
+        return float(self.envelopes[self.ring[0]])
+
+    def clear(self) -> None:
+        self.ring[:] = 0
 
 
 class RollDampingForce:
@@ -104,7 +174,7 @@ class RollDampingForce:
             self.window = 0.0 if window is None else float(window)
         if not (self.b1 >= 0.0 and self.b2 >= 0.0) or np.any(self.equivalent < 0.0):
             raise ValueError("damping coefficients must be non-negative")
-        self._history: deque[tuple[float, float]] = deque(maxlen=max(int(max_samples), 2))
+        self._history = _EnvelopeHistory(max(int(max_samples), 2))
 
     # -- constructors ---------------------------------------------------------------------------------------
 
@@ -154,36 +224,22 @@ class RollDampingForce:
     @property
     def amplitude(self) -> float:
         """The roll amplitude tracked so far [rad] (0 before the first call)."""
-        return self._history[0][1] if self._history else 0.0
+        return self._history.oldest_envelope() if len(self._history) else 0.0
 
     def reset(self) -> None:
         """Forget the roll history."""
         self._history.clear()
 
-    def _track(self, phi: float, p: float, t: float) -> float:
-        assert self.omega is not None
-        envelope = math.hypot(phi, p / self.omega)
+    def kernel_arguments(self) -> tuple:
+        """The arguments of :func:`roll_damping_moment` after ``state, t`` (the compiled step passes them)."""
         history = self._history
-        if history and t < history[-1][0] - 1e-12:
-            history.clear()
-        if not history or t > history[-1][0]:
-            # A monotonic queue: entries that a newer, larger envelope outlives can never be the window's maximum.
-            while history and history[-1][1] <= envelope:
-                history.pop()
-            history.append((t, envelope))
-        while history and t - history[0][0] > self.window:
-            history.popleft()
-        return max(envelope, history[0][1]) if history else envelope
+        return (self.mode == "equivalent", self.b1, self.b2, 0.0 if self.omega is None else self.omega, self.window,
+                self.amplitudes, self.equivalent, history.times, history.envelopes, history.ring)
 
     def force(self, state: np.ndarray, t: float) -> np.ndarray:
-        """``[0, 0, 0, K, 0, 0]`` with ``K = −B(φ_a) p`` or ``−(B1 p + B2 p|p|)`` (p = state[9])."""
-        p = float(state[9])
+        """``[0, 0, 0, K, 0, 0]`` with ``K = −B(φ_a) p`` or ``−(B1 p + B2 p|p|)`` (:func:`roll_damping_moment`)."""
         out = np.zeros(6)
-        if self.mode == "equivalent":
-            amplitude = self._track(float(state[3]), p, float(t))
-            out[3] = -self.damping_coefficient(amplitude) * p
-        else:
-            out[3] = -(self.b1 * p + self.b2 * p * abs(p))
+        out[3] = roll_damping_moment(state, float(t), *self.kernel_arguments())
         return out
 
 
