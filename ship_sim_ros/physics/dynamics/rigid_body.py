@@ -25,7 +25,7 @@ import numba
 import numpy as np
 
 from ..common.constants import GRAVITY
-from ..common.kinematics import DOF_NAMES, STATE_SIZE, euler_rates, rotation_matrix
+from ..common.kinematics import DOF_NAMES, PITCH, ROLL, STATE_SIZE, VELOCITY, YAW, euler_rates, rotation_matrix
 
 __all__ = [
     "ForceModel",
@@ -94,11 +94,20 @@ class Gravity:
         self.weight = mass * g
 
     def force(self, state: np.ndarray, t: float) -> np.ndarray:
-        phi, theta = state[3], state[4]
-        ct = math.cos(theta)
-        # Third row of R = Rz Ry Rx is [−sin θ, cos θ sin φ, cos θ cos φ].
-        return np.array([self.weight * math.sin(theta), -self.weight * ct * math.sin(phi),
-                         -self.weight * ct * math.cos(phi), 0.0, 0.0, 0.0])
+        return gravity_load(state, self.weight)
+
+
+@numba.njit(cache=True)
+def gravity_load(state: np.ndarray, weight: float) -> np.ndarray:
+    """``R^T [0, 0, −W]`` of :class:`Gravity` (compiled, numba)."""
+    phi, theta = state[ROLL], state[PITCH]
+    ct = math.cos(theta)
+    # Third row of R = Rz Ry Rx is [−sin θ, cos θ sin φ, cos θ cos φ].
+    out = np.zeros(6)
+    out[0] = weight * math.sin(theta)
+    out[1] = -weight * ct * math.sin(phi)
+    out[2] = -weight * ct * math.cos(phi)
+    return out
 
 
 def dof_indices(names: Iterable[str]) -> list[int]:
@@ -126,18 +135,18 @@ def _coriolis(nu: np.ndarray, mass: float, inertia: np.ndarray) -> np.ndarray:
 def _state_derivative(state: np.ndarray, total_force: np.ndarray, mass: float, inertia: np.ndarray,
                       free: np.ndarray, free_inverse: np.ndarray) -> np.ndarray:
     """``[η̇, ν̇]`` with ``η̇ = J(η) ν`` and ``M_ff ν̇_f = (F − C_RB ν)_f``, blocked ``ν̇`` zero (compiled, numba)."""
-    nu = state[6:]
-    out = np.zeros(12)
-    rotation = rotation_matrix(state[3], state[4], state[5])
+    nu = state[VELOCITY:]
+    out = np.zeros(STATE_SIZE)
+    rotation = rotation_matrix(state[ROLL], state[PITCH], state[YAW])
     for i in range(3):
         out[i] = rotation[i, 0] * nu[0] + rotation[i, 1] * nu[1] + rotation[i, 2] * nu[2]
-    out[3], out[4], out[5] = euler_rates(state[3], state[4], nu[3], nu[4], nu[5])
+    out[ROLL], out[PITCH], out[YAW] = euler_rates(state[ROLL], state[PITCH], nu[3], nu[4], nu[5])
     rhs = total_force - _coriolis(nu, mass, inertia)
     for a in range(free.size):
         acc = 0.0
         for b in range(free.size):
             acc += free_inverse[a, b] * rhs[free[b]]
-        out[6 + free[a]] = acc
+        out[VELOCITY + free[a]] = acc
     return out
 
 
@@ -241,6 +250,9 @@ class Simulation:
         self.controllers = list(controllers)
         self._pre_step = self.controllers + [m for m in dynamics.force_models if isinstance(m, StepHook)]
         self._signal_sources = [m for m in dynamics.force_models if isinstance(m, SignalSource)]
+        from .compiled_step import CompiledStep  # here: it imports the force models' modules, which import this one
+
+        self._compiled = CompiledStep.of(dynamics)
 
     def warm_up(self) -> None:
         """Step a copy once, so that every compiled kernel of the step is loaded (or compiled) now.
@@ -260,9 +272,9 @@ class Simulation:
     def _check(self, state: np.ndarray, t: float) -> None:
         if not math.isfinite(state.sum()):
             raise SimulationDiverged(f"simulation diverged at t = {t:.3f} s: non-finite state {state}")
-        if abs(state[4]) > self.max_pitch:
+        if abs(state[PITCH]) > self.max_pitch:
             raise SimulationDiverged(
-                f"simulation left the model's range at t = {t:.3f} s: pitch {math.degrees(state[4]):.1f}° "
+                f"simulation left the model's range at t = {t:.3f} s: pitch {math.degrees(state[PITCH]):.1f}° "
                 f"(Euler angles are singular at ±90°)")
 
     @staticmethod
@@ -274,11 +286,31 @@ class Simulation:
         return slope
 
     def step(self, dt: float | None = None) -> np.ndarray:
-        """Advance one RK4 step; ``last_forces`` holds each model's load at the step's start."""
+        """Advance one RK4 step; ``last_forces`` holds each model's load at the step's start.
+
+        The step is one compiled call (:mod:`.compiled_step`) where the force models allow, with the same loads
+        and arithmetic as the Python loop (:meth:`_python_step`) that takes the rest.
+        """
         h = self.dt if dt is None else float(dt)
-        x, t, dyn = self.state, self.t, self.dynamics
+        x, t = self.state, self.t
         for hook in self._pre_step:
             hook.before_step(x, t, h)
+        compiled = self._compiled
+        if compiled is not None and compiled.serves(self.dynamics, t, h):
+            new = compiled.step(x, t, h)
+            self.last_forces = compiled.start_forces()
+        else:
+            new = self._python_step(x, t, h)
+        self._check(new, t + h)
+        self.state = new
+        self.t = t + h
+        for model in self._stateful:
+            model.advance(new, self.t)
+        return new
+
+    def _python_step(self, x: np.ndarray, t: float, h: float) -> np.ndarray:
+        """The RK4 step by the force models' ``force`` methods, one Python call each per stage."""
+        dyn = self.dynamics
         forces = dyn.forces(x, t)
         self.last_forces = forces
         total = np.zeros(6)
@@ -288,13 +320,7 @@ class Simulation:
         k2 = self._stage(dyn.derivative(_axpy(0.5 * h, k1, x), t + 0.5 * h), t)
         k3 = self._stage(dyn.derivative(_axpy(0.5 * h, k2, x), t + 0.5 * h), t)
         k4 = dyn.derivative(_axpy(h, k3, x), t + h)
-        new = rk4_combine(x, h, k1, k2, k3, k4)
-        self._check(new, t + h)
-        self.state = new
-        self.t = t + h
-        for model in self._stateful:
-            model.advance(new, self.t)
-        return new
+        return rk4_combine(x, h, k1, k2, k3, k4)
 
     def run(self, duration: float, record_every: int = 1) -> SimulationResult:
         """Integrate for ``duration`` seconds, recording every ``record_every`` steps (both ends included)."""

@@ -54,8 +54,8 @@ import numba
 import numpy as np
 
 from ..common.disk_cache import cached_pickle
-from ..common.kinematics import rotation_matrix
-from ..hydrodynamics.diffraction import DiffractionForce
+from ..common.kinematics import PITCH, ROLL, SURGE_VELOCITY, X, Y, YAW, rotation_matrix
+from ..hydrodynamics.diffraction import DiffractionForce, transfer_is_current
 from ..hydrodynamics.froude_krylov import FroudeKrylovRestoring
 from ..hydrodynamics.mean_wave_loads import strip_theory_mean_loads
 from ..hydrodynamics.radiation import MemoryForce
@@ -192,6 +192,20 @@ def _newman_load(kx: np.ndarray, ky: np.ndarray, omega: np.ndarray, phase: np.nd
     return out
 
 
+@numba.njit(cache=True)
+def drift_body_load(kx: np.ndarray, ky: np.ndarray, omega: np.ndarray, phase: np.ndarray, amplitude: np.ndarray,
+                    coefficients: np.ndarray, state: np.ndarray, t: float) -> np.ndarray:
+    """:func:`_newman_load` in the horizontal axes of the heading, rotated into the body frame by
+    ``(Ry(θ) Rx(φ))ᵀ`` (compiled, numba): :meth:`WaveDriftForce.force`."""
+    load = _newman_load(kx, ky, omega, phase, amplitude, coefficients, state[X], state[Y], t)
+    rotation = rotation_matrix(state[ROLL], state[PITCH], 0.0)  # body → horizontal
+    out = np.empty(6)
+    for i in range(3):
+        out[i] = rotation[0, i] * load[0] + rotation[1, i] * load[1] + rotation[2, i] * load[2]
+        out[3 + i] = rotation[0, i] * load[3] + rotation[1, i] * load[4] + rotation[2, i] * load[5]
+    return out
+
+
 class WaveDriftForce:
     """Force model: the correction of the mean wave loads (module docstring), body frame about G.
 
@@ -222,8 +236,8 @@ class WaveDriftForce:
         return self.table.interpolate(self.waves.omega, mu, speed)
 
     def _update(self, heading: float, speed: float) -> None:
-        if (self._heading is not None and abs(heading - self._heading) < self.heading_tolerance
-                and abs(speed - self._speed) <= self.speed_tolerance * max(abs(self._speed), 0.1)):
+        if self._heading is not None and transfer_is_current(heading, speed, self._heading, self._speed,
+                                                             self.heading_tolerance, self.speed_tolerance):
             return
         self._coefficients = np.ascontiguousarray(self.coefficients(heading, speed).T)
         self._heading, self._speed = heading, speed
@@ -232,16 +246,14 @@ class WaveDriftForce:
         """The load in the horizontal axes of the current heading (before the rotation into the body frame)."""
         if self.waves.n_components == 0:
             return np.zeros(6)
-        self._update(float(state[5]), float(state[6]))
-        return _newman_load(*self._components, self._coefficients, float(state[0]), float(state[1]), float(t))
+        self._update(float(state[YAW]), float(state[SURGE_VELOCITY]))
+        return _newman_load(*self._components, self._coefficients, float(state[X]), float(state[Y]), float(t))
 
     def force(self, state: np.ndarray, t: float) -> np.ndarray:
-        load = self.horizontal(state, t)
-        rotation = rotation_matrix(float(state[3]), float(state[4]), 0.0)  # body → horizontal
-        out = np.empty(6)
-        out[:3] = rotation.T @ load[:3]
-        out[3:] = rotation.T @ load[3:]
-        return out
+        if self.waves.n_components == 0:
+            return np.zeros(6)
+        self._update(float(state[YAW]), float(state[SURGE_VELOCITY]))
+        return drift_body_load(*self._components, self._coefficients, state, float(t))
 
 
 @dataclass

@@ -33,6 +33,7 @@ import numba
 import numpy as np
 
 from ..common.disk_cache import cached_pickle
+from ..common.kinematics import SURGE_VELOCITY, X, Y, YAW
 from ..common.vector_math import vector_cos
 from ..sea.waves import component_phase
 from .sections import SectionPotentials, mapped_section_potentials
@@ -143,6 +144,16 @@ def _component_sum(kx: np.ndarray, ky: np.ndarray, omega: np.ndarray, phase: np.
             total += cosines[i] * transfer_re[j, i] - sines[i] * transfer_im[j, i]
         out[j] = total
     return out
+
+
+@numba.njit(cache=True)
+def transfer_is_current(heading: float, speed: float, cached_heading: float, cached_speed: float,
+                        heading_tolerance: float, speed_tolerance: float) -> bool:
+    """Whether transfer functions computed at ``cached_heading``, ``cached_speed`` (NaN: none yet) still serve a
+    ship at ``heading``, ``speed``: turned by less than ``heading_tolerance`` and a relative speed change of at most
+    ``speed_tolerance`` (of at least 0.1 m/s). The rule of :class:`DiffractionForce` and of the wave drift force."""
+    return (abs(heading - cached_heading) < heading_tolerance
+            and abs(speed - cached_speed) <= speed_tolerance * max(abs(cached_speed), 0.1))
 
 
 class DiffractionTransfer(Protocol):
@@ -340,9 +351,13 @@ class DiffractionForce:
         self._components = tuple(np.ascontiguousarray(v, dtype=np.float64)
                                  for v in (waves.kx, waves.ky, waves.omega, waves.phase))
 
+    speed_tolerance = 0.01
+    """The relative surge-speed change after which the transfer functions are recomputed."""
+
     def _update(self, heading: float, speed: float) -> None:
-        if (self._cached_heading is not None and abs(heading - self._cached_heading) < self.heading_tolerance
-                and abs(speed - self._cached_speed) <= 0.01 * max(abs(self._cached_speed), 0.1)):
+        if self._cached_heading is not None and transfer_is_current(
+                heading, speed, self._cached_heading, self._cached_speed, self.heading_tolerance,
+                self.speed_tolerance):
             return
         waves = self.waves
         mu = np.asarray(waves.direction) - heading
@@ -356,6 +371,6 @@ class DiffractionForce:
         waves = self.waves
         if waves.n_components == 0:
             return np.zeros(6)
-        self._update(float(state[5]), float(state[6]))
-        return _component_sum(*self._components, self._transfer_re, self._transfer_im, float(state[0]),
-                              float(state[1]), float(t))
+        self._update(float(state[YAW]), float(state[SURGE_VELOCITY]))
+        return _component_sum(*self._components, self._transfer_re, self._transfer_im, float(state[X]),
+                              float(state[Y]), float(t))
