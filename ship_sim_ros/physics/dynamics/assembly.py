@@ -61,7 +61,7 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import brentq
 
-from ..common.kinematics import initial_state
+from ..common.kinematics import VELOCITY, initial_state
 from ..geometry.wetted_surface import WettedSurfaceIntegrator
 from ..hydrodynamics.database import (
     DatabaseDiffractionTransfer,
@@ -284,7 +284,7 @@ def linearised_damping(models: list[ForceModel], equilibrium: Equilibrium, speed
         loads = []
         for sign in (1.0, -1.0):
             state = base.copy()
-            state[6 + j] += sign * step
+            state[VELOCITY + j] += sign * step
             loads.append(sum((copy.deepcopy(m).force(state, 0.0) for m in chosen), np.zeros(6)))
         damping[:, j] = -(loads[0] - loads[1]) / (2.0 * step)
     damping[0, :] = damping[:, 0] = 0.0  # surge is held in the frequency domain

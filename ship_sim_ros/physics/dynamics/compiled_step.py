@@ -31,13 +31,25 @@ parameters) is stepped by the Python loop of :class:`~.rigid_body.Simulation`.
 from __future__ import annotations
 
 import math
+
 import numba
 import numpy as np
 from numba import types
 from numba.extending import overload
 
-from ..common.kinematics import PITCH, ROLL, STATE_SIZE, SURGE_VELOCITY, SWAY_VELOCITY, X, Y, YAW, YAW_RATE, Z
-from ..common.kinematics import rotation_matrix
+from ..common.kinematics import (
+    PITCH,
+    ROLL,
+    STATE_SIZE,
+    SURGE_VELOCITY,
+    SWAY_VELOCITY,
+    YAW,
+    YAW_RATE,
+    X,
+    Y,
+    Z,
+    rotation_matrix,
+)
 from ..hydrodynamics.diffraction import DiffractionForce, _component_sum, transfer_is_current
 from ..hydrodynamics.froude_krylov import FroudeKrylovRestoring, _irregular_wave_loads, _regular_wave_loads
 from ..hydrodynamics.radiation import MemoryForce, _memory_body_load
@@ -216,6 +228,12 @@ def _placeholders() -> dict[int, tuple]:
             _RUDDER: no_rudder, _PROPELLER: no_propeller, _DRIFT: no_drift}
 
 
+def _own_force(model) -> bool:
+    """Whether ``model``'s ``force`` was replaced on the instance (a test's patch): then its class's kernel is not
+    its load, and the Python loop takes the step."""
+    return "force" in getattr(model, "__dict__", ())
+
+
 def _cached(value: float | None) -> float:
     return math.nan if value is None else float(value)
 
@@ -236,7 +254,8 @@ class CompiledStep:
                  (RudderForce, _RUDDER), (PropellerForce, _PROPELLER), (WaveDriftForce, _DRIFT))
         for row, model in enumerate(self.models):
             kind = next((k for cls, k in kinds if type(model) is cls), None)
-            if kind is None or kind in self._by_kind or (kind == _FK and model is not froude_krylov):
+            if (kind is None or kind in self._by_kind or (kind == _FK and model is not froude_krylov)
+                    or _own_force(model)):
                 self.python_rows[row] = True
                 continue
             self.rows[kind] = row
@@ -244,6 +263,7 @@ class CompiledStep:
         self._python_models = [(row, model) for row, model in enumerate(self.models) if self.python_rows[row]]
         self._transfer_models = [self._by_kind[k] for k in (_DIFFRACTION, _DRIFT) if k in self._by_kind]
         self._memory: MemoryForce | None = self._by_kind.get(_MEMORY)
+        self._compiled_models = list(self._by_kind.values())
         self._placeholders = _placeholders()
         fk = froude_krylov
         wave = fk._regular if fk._regular is not None else fk._components
@@ -264,7 +284,7 @@ class CompiledStep:
     def serves(self, dynamics, t: float, h: float) -> bool:
         """Whether this step may take a step of ``h`` from ``t``: the same models, and the memory force's history
         at ``t`` with its own step (else the Python loop, whose memory force raises the error that applies)."""
-        if dynamics.force_models != self.models:
+        if dynamics.force_models != self.models or any(map(_own_force, self._compiled_models)):
             return False
         memory = self._memory
         if memory is None:

@@ -54,7 +54,7 @@ import numba
 import numpy as np
 
 from ..common.disk_cache import cached_pickle
-from ..common.kinematics import PITCH, ROLL, SURGE_VELOCITY, X, Y, YAW, rotation_matrix
+from ..common.kinematics import PITCH, ROLL, SURGE_VELOCITY, YAW, X, Y, rotation_matrix
 from ..hydrodynamics.diffraction import DiffractionForce, transfer_is_current
 from ..hydrodynamics.froude_krylov import FroudeKrylovRestoring
 from ..hydrodynamics.mean_wave_loads import strip_theory_mean_loads
@@ -97,7 +97,7 @@ def wave_load_models(force_models: Sequence[ForceModel]) -> list[ForceModel]:
 def horizontal_load(state: np.ndarray, load: np.ndarray, heading: float = 0.0) -> np.ndarray:
     """A body-frame load about G in the horizontal axes of the heading ``heading``: ``R_h = Rz(ψ − heading) Ry(θ)
     Rx(φ)`` applied to the force and to the moment."""
-    rotation = rotation_matrix(float(state[3]), float(state[4]), float(state[5]) - heading)
+    rotation = rotation_matrix(float(state[ROLL]), float(state[PITCH]), float(state[YAW]) - heading)
     out = np.empty(6)
     out[:3] = rotation @ load[:3]
     out[3:] = rotation @ load[3:]

@@ -33,7 +33,7 @@ import numba
 import numpy as np
 
 from ..common.disk_cache import cached_pickle
-from ..common.kinematics import SURGE_VELOCITY, X, Y, YAW
+from ..common.kinematics import SURGE_VELOCITY, YAW, X, Y
 from ..common.vector_math import vector_cos
 from ..sea.waves import component_phase
 from .sections import SectionPotentials, mapped_section_potentials

@@ -43,7 +43,19 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from ..common.kinematics import euler_rates, rotation_matrix
+from ..common.kinematics import (
+    HEAVE_VELOCITY,
+    PITCH,
+    PITCH_RATE,
+    ROLL,
+    ROLL_RATE,
+    SURGE_VELOCITY,
+    SWAY_VELOCITY,
+    YAW,
+    YAW_RATE,
+    euler_rates,
+    rotation_matrix,
+)
 
 __all__ = [
     "RetardationFunctions",
@@ -234,14 +246,16 @@ def _seakeeping_velocities(state: np.ndarray, rotation: np.ndarray, forward_spee
     velocity of G relative to the water that the hull meets at speed U: to first order the body-frame sway and
     heave velocities, ``v = ẏ − U ψ`` and ``w = ż + U θ`` in the axes of Salvesen, Tuck & Faltinsen (1970).
     """
-    psi = state[5]
+    psi = state[YAW]
+    u, v, w = state[SURGE_VELOCITY], state[SWAY_VELOCITY], state[HEAVE_VELOCITY]
     out = np.empty(_CHANNELS)
-    world_x = rotation[0, 0] * state[6] + rotation[0, 1] * state[7] + rotation[0, 2] * state[8]
-    world_y = rotation[1, 0] * state[6] + rotation[1, 1] * state[7] + rotation[1, 2] * state[8]
-    world_z = rotation[2, 0] * state[6] + rotation[2, 1] * state[7] + rotation[2, 2] * state[8]
+    world_x = rotation[0, 0] * u + rotation[0, 1] * v + rotation[0, 2] * w
+    world_y = rotation[1, 0] * u + rotation[1, 1] * v + rotation[1, 2] * w
+    world_z = rotation[2, 0] * u + rotation[2, 1] * v + rotation[2, 2] * w
     out[0] = -math.sin(psi) * world_x + math.cos(psi) * world_y
-    out[1] = world_z + forward_speed * (state[4] - equilibrium_pitch)
-    out[2], out[3], out[4] = euler_rates(state[3], state[4], state[9], state[10], state[11])
+    out[1] = world_z + forward_speed * (state[PITCH] - equilibrium_pitch)
+    out[2], out[3], out[4] = euler_rates(state[ROLL], state[PITCH], state[ROLL_RATE], state[PITCH_RATE],
+                                         state[YAW_RATE])
     return out
 
 
@@ -275,7 +289,7 @@ def _memory_body_load(state: np.ndarray, offset: np.ndarray, matrix: np.ndarray,
     ``row`` is the stage's ``[s, d, s_w]``. Forces are rotated from the heading-aligned seakeeping axes to the
     body; moments are Euler-axis moments.
     """
-    rotation = rotation_matrix(state[3], state[4], state[5])
+    rotation = rotation_matrix(state[ROLL], state[PITCH], state[YAW])
     row = np.empty(3 * _CHANNELS)
     velocities = _seakeeping_velocities(state, rotation, forward_speed, equilibrium_pitch)
     row[:_CHANNELS] = velocities
@@ -287,7 +301,7 @@ def _memory_body_load(state: np.ndarray, offset: np.ndarray, matrix: np.ndarray,
         for j in range(3 * _CHANNELS):
             acc += matrix[i, j] * row[j]
         local[i] = -acc
-    psi = state[5]
+    psi = state[YAW]
     world = np.array([-math.sin(psi) * local[0], math.cos(psi) * local[0], local[1]])
     out = np.empty(6)
     for i in range(3):
@@ -502,7 +516,7 @@ class MemoryForce:
 
     def velocities(self, state: np.ndarray) -> np.ndarray:
         """The seakeeping velocities ``s`` of a 12-state."""
-        rotation = rotation_matrix(state[3], state[4], state[5])
+        rotation = rotation_matrix(state[ROLL], state[PITCH], state[YAW])
         return _seakeeping_velocities(state, rotation, self.forward_speed, self.equilibrium_pitch)
 
     def _update_stage_offsets(self, restart: bool = False) -> None:

@@ -56,10 +56,12 @@ import numba
 import numpy as np
 
 from ..common.constants import RHO_SEAWATER
+from ..common.kinematics import SURGE_VELOCITY, SWAY_VELOCITY, YAW_RATE
 from ..vessel.manoeuvring_data import MMGHullCoefficients
 
 __all__ = [
     "planar_load",
+    "planar_velocities",
     "MMG_SIGNS",
     "RUDDER_ANGLE_CONVENTION",
     "body_to_mmg",
@@ -213,6 +215,11 @@ def hull_forces_mmg(coefficients: MMGHullCoefficients, kinematics: MMGKinematics
     return hull_forces_kernel(coefficients.kernel_data, float(kinematics.v_dash), float(kinematics.r_dash),
                               float(kinematics.U), float(length), float(draught), float(rho),
                               bool(include_resistance))
+
+
+def planar_velocities(state: np.ndarray) -> tuple[float, float, float]:
+    """The surge and sway velocities and the yaw rate ``(u, v, r)`` of a 12-state, the manoeuvring models' input."""
+    return float(state[SURGE_VELOCITY]), float(state[SWAY_VELOCITY]), float(state[YAW_RATE])
 
 
 def planar_load(surge: float, sway: float, roll: float, yaw: float) -> np.ndarray:
@@ -369,7 +376,7 @@ def hull_force_kernel(u: float, v: float, r: float, coefficients: tuple, length:
 class HullManoeuvringForce:
     """MMG hull forces as a ship_sim_ros force model: body frame (REP 103), about G.
 
-    ``force(state, t)`` reads u, v, r of the 12-state (``state[6]``, ``state[7]``, ``state[11]``), converts them
+    ``force(state, t)`` reads u, v, r of the 12-state (:func:`planar_velocities`), converts them
     to MMG midship kinematics (:func:`mmg_kinematics`), evaluates :func:`hull_forces_mmg`, adds (optionally) the
     added-mass Coriolis terms of Y&Y's equations of motion, ``X_A = m_y v_m r``, ``Y_A = −m_x u r``, converts back
     (:func:`mmg_to_body`) and moves the yaw moment to G (:func:`midship_to_g`). The roll moment is
@@ -434,7 +441,7 @@ class HullManoeuvringForce:
 
     def kinematics(self, state: np.ndarray) -> MMGKinematics:
         """MMG midship kinematics of a 12-state."""
-        return mmg_kinematics(float(state[6]), float(state[7]), float(state[11]), self.x_g, self.length)
+        return mmg_kinematics(*planar_velocities(state), self.x_g, self.length)
 
     def kernel_arguments(self) -> tuple:
         """The arguments of :func:`hull_load_kernel` after ``kin`` (what the compiled integrators pass)."""
@@ -443,5 +450,5 @@ class HullManoeuvringForce:
                 self.m_x, self.m_y, self.min_speed)
 
     def force(self, state: np.ndarray, t: float) -> np.ndarray:
-        x, y, k, n = hull_force_kernel(float(state[6]), float(state[7]), float(state[11]), *self.kernel_arguments())
+        x, y, k, n = hull_force_kernel(*planar_velocities(state), *self.kernel_arguments())
         return planar_load(x, y, k, n)

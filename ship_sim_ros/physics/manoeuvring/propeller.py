@@ -36,7 +36,13 @@ import numpy as np
 
 from ..common.constants import RHO_SEAWATER
 from ..vessel.manoeuvring_data import PropellerParameters, wake_of_inflow_angle
-from .hull_forces import KINEMATICS_MIN_SPEED, MMGKinematics, mmg_kinematics, mmg_kinematics_kernel
+from .hull_forces import (
+    KINEMATICS_MIN_SPEED,
+    MMGKinematics,
+    mmg_kinematics,
+    mmg_kinematics_kernel,
+    planar_velocities,
+)
 
 __all__ = [
     "PropellerOperatingPoint",
@@ -185,7 +191,7 @@ class PropellerForce:
 
     def operating_point(self, state: np.ndarray) -> PropellerOperatingPoint:
         """Wake, advance ratio, K_T and open-water thrust of every screw at a 12-state."""
-        kin = mmg_kinematics(float(state[6]), float(state[7]), float(state[11]), self.x_g, self.length)
+        kin = mmg_kinematics(*planar_velocities(state), self.x_g, self.length)
         return self.operating_point_from_kinematics(kin)
 
     def operating_point_from_kinematics(self, kin: MMGKinematics) -> PropellerOperatingPoint:
@@ -206,7 +212,7 @@ class PropellerForce:
     def force(self, state: np.ndarray, t: float) -> np.ndarray:
         if not self._revolutions_data:
             return np.zeros(6)
-        x, m, n = propeller_force_kernel(float(state[6]), float(state[7]), float(state[11]), self.x_g, self.length,
+        x, m, n = propeller_force_kernel(*planar_velocities(state), self.x_g, self.length,
                                          *self.kernel_arguments())
         out = np.zeros(6)
         out[0] = x

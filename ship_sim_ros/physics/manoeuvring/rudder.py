@@ -48,6 +48,7 @@ from .hull_forces import (
     mmg_kinematics_kernel,
     planar_load,
     planar_mmg_to_body,
+    planar_velocities,
 )
 from .propeller import PropellerForce, propeller_wake, screw_thrust
 
@@ -290,7 +291,7 @@ class RudderForce:
                 has_propeller, propeller, revolutions)
 
     def force(self, state: np.ndarray, t: float) -> np.ndarray:
-        x, y, k, n = rudder_force_kernel(float(state[6]), float(state[7]), float(state[11]), float(self.actuator.angle),
+        x, y, k, n = rudder_force_kernel(*planar_velocities(state), float(self.actuator.angle),
                                          *self.kernel_arguments())
         return planar_load(x, y, k, n)
 
