@@ -268,7 +268,6 @@ class CompiledStep:
         fk = froude_krylov
         wave = fk._regular if fk._regular is not None else fk._components
         self._froude_krylov = (wave, fk._vertices, float(fk._radius), float(fk._rho_g), tuple(fk._kernel_data))
-        self._equation = (dynamics._mass, dynamics._inertia, dynamics._free, dynamics._free_inverse)
         self.slopes = np.zeros((4, STATE_SIZE))
         self.start_loads = np.zeros((n, 6))
         self.loads = np.zeros((n, 6))
@@ -284,7 +283,8 @@ class CompiledStep:
     def serves(self, dynamics, t: float, h: float) -> bool:
         """Whether this step may take a step of ``h`` from ``t``: the same models, and the memory force's history
         at ``t`` with its own step (else the Python loop, whose memory force raises the error that applies)."""
-        if dynamics.force_models != self.models or any(map(_own_force, self._compiled_models)):
+        if (dynamics is not self.dynamics or dynamics.force_models != self.models
+                or any(map(_own_force, self._compiled_models))):
             return False
         memory = self._memory
         if memory is None:
@@ -340,8 +340,10 @@ class CompiledStep:
         new = np.empty(STATE_SIZE)
         first, ready = 0, False
         while True:
+            dynamics = self.dynamics
+            equation = (dynamics._mass, dynamics._inertia, dynamics._free, dynamics._free_inverse)
             status = rk4_step(state, t, h, first, ready, self.slopes, self.start_loads, self.loads, self.python_rows,
-                              self.stage_state, new, self._equation, self.rows, self._froude_krylov, *self._data())
+                              self.stage_state, new, equation, self.rows, self._froude_krylov, *self._data())
             if status == STEP_DONE:
                 return new
             if status > STEP_DONE:
