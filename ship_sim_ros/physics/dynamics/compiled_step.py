@@ -208,6 +208,9 @@ def rk4_step(state: np.ndarray, t: float, h: float, first_stage: int, python_rea
     return STEP_DONE
 
 
+_RUDDER_DATA_SIZE = 13
+"""The length of ``RudderParameters.kernel_data`` (A_R, H_R, x_R, f_α, ε, κ, γ_R⁺, γ_R⁻, ℓ'_R, t_R, a_H, x_H, z)."""
+
 _NO_ROWS = np.zeros((0,))
 _NO_MATRIX = np.zeros((6, 0))
 
@@ -216,7 +219,7 @@ def _placeholders() -> dict[int, tuple]:
     """Data of the absent kinds, of the types of the present ones (so that absence compiles nothing new)."""
     no_hull = (tuple(0.0 for _ in MMGHullCoefficients().kernel_data), 1.0, 1.0, 0.0, 0.0, 0.0, False, False, 0.0,
                0.0, 0.0)
-    no_rudder = (0.0, (tuple(0.0 for _ in range(13)), (0.0,), 0.0, 0.0, 1.0, 0.0, False, _NO_PROPELLER,
+    no_rudder = (0.0, (tuple(0.0 for _ in range(_RUDDER_DATA_SIZE)), (0.0,), 0.0, 0.0, 1.0, 0.0, False, _NO_PROPELLER,
                        _NO_REVOLUTIONS))
     no_propeller = (0.0, 1.0, (_NO_PROPELLER, _NO_REVOLUTIONS, ((0.0, 0.0, 0.0),), 0.0))
     no_filters = tuple((np.zeros((2, 2)), np.zeros(2)) for _ in range(3))
@@ -230,7 +233,7 @@ def _placeholders() -> dict[int, tuple]:
 
 def _own_force(model) -> bool:
     """Whether ``model``'s ``force`` was replaced on the instance (a test's patch): then its class's kernel is not
-    its load, and the Python loop takes the step."""
+    its load, and its ``force`` is called from Python (a fallback row; the Python loop where patched later)."""
     return "force" in getattr(model, "__dict__", ())
 
 
@@ -291,6 +294,9 @@ class CompiledStep:
             return True
         if memory._t_last is None:
             return False
+        if t == memory._t_last and h == memory.dt and abs(t) < 1e8 * h:
+            # The stages at t + h/2 and t + h are then on the grid to within 1e-7 h, inside the memory's 1e-6 h.
+            return True
         try:
             return (memory._stage(t) == 0 and memory._stage(t + 0.5 * h) == 1 and memory._stage(t + h) == 2)
         except ValueError:
