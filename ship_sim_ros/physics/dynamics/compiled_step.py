@@ -104,59 +104,6 @@ def _transfers_current(data: tuple, state: np.ndarray) -> bool:
 
 
 @numba.njit(cache=True)
-def _stage_loads(state: np.ndarray, t: float, memory_stage: int, rows: np.ndarray, loads: np.ndarray,
-                 froude_krylov: tuple, weight: float, memory: tuple, diffraction: tuple, roll: tuple, hull: tuple,
-                 rudder: tuple, propeller: tuple, drift: tuple) -> None:
-    """Every known model's body-frame load at one stage, into its row of ``loads`` (the other rows untouched)."""
-    row = rows[_FK]
-    if row >= 0:
-        rotation = rotation_matrix(state[ROLL], state[PITCH], state[YAW])
-        wave, vertices, radius, rho_g, kernel_data = froude_krylov
-        loads[row] = _froude_krylov_load(wave, vertices, radius, rotation, state[X:Z + 1], t, rho_g, kernel_data)
-    row = rows[_GRAVITY]
-    if row >= 0:
-        loads[row] = gravity_load(state, weight)
-    row = rows[_MEMORY]
-    if row >= 0:
-        offsets, matrices, forward_speed, pitch, filter_state, velocities, filters, corner = memory
-        transition, gain = filters[memory_stage]
-        loads[row] = _memory_body_load(state, offsets[memory_stage], matrices[memory_stage], forward_speed, pitch,
-                                       filter_state, velocities, transition, gain, corner)
-    row = rows[_DIFFRACTION]
-    if row >= 0:
-        kx, ky, omega, phase, transfer_re, transfer_im = diffraction[:6]
-        if kx.size:
-            loads[row] = _component_sum(kx, ky, omega, phase, transfer_re, transfer_im, state[X], state[Y], t)
-        else:
-            loads[row] = 0.0
-    row = rows[_ROLL]
-    if row >= 0:
-        loads[row] = 0.0
-        loads[row, ROLL] = roll_damping_moment(state, t, *roll)
-    u, v, r = state[SURGE_VELOCITY], state[SWAY_VELOCITY], state[YAW_RATE]
-    row = rows[_HULL]
-    if row >= 0:
-        _planar(loads, row, hull_force_kernel(u, v, r, *hull))
-    row = rows[_RUDDER]
-    if row >= 0:
-        angle, arguments = rudder
-        _planar(loads, row, rudder_force_kernel(u, v, r, angle, *arguments))
-    row = rows[_PROPELLER]
-    if row >= 0:
-        x_g, length, arguments = propeller
-        surge, pitch_moment, yaw_moment = propeller_force_kernel(u, v, r, x_g, length, *arguments)
-        loads[row] = 0.0
-        loads[row, 0], loads[row, 4], loads[row, 5] = surge, pitch_moment, yaw_moment
-    row = rows[_DRIFT]
-    if row >= 0:
-        kx, ky, omega, phase, amplitude, coefficients = drift[:6]
-        if kx.size:
-            loads[row] = drift_body_load(kx, ky, omega, phase, amplitude, coefficients, state, t)
-        else:
-            loads[row] = 0.0
-
-
-@numba.njit(cache=True)
 def _planar(loads: np.ndarray, row: int, load: tuple) -> None:
     """``[X, Y, 0, K, 0, N]`` of a manoeuvring force's ``(X, Y, K, N)`` into ``loads[row]`` (as ``planar_load``)."""
     loads[row] = 0.0
@@ -192,8 +139,52 @@ def rk4_step(state: np.ndarray, t: float, h: float, first_stage: int, python_rea
             return stage
         t_stage = t + _STAGE_FRACTIONS[stage] * h
         memory_stage = (stage + 1) // 2
-        _stage_loads(stage_state, t_stage, memory_stage, rows, loads, froude_krylov, weight, memory, diffraction,
-                     roll, hull, rudder, propeller, drift)
+        # Every known model's body-frame load into its row of ``loads`` (the Python rows are the caller's).
+        row = rows[_FK]
+        if row >= 0:
+            rotation = rotation_matrix(stage_state[ROLL], stage_state[PITCH], stage_state[YAW])
+            wave, vertices, radius, rho_g, kernel_data = froude_krylov
+            position = stage_state[X:Z + 1]
+            loads[row] = _froude_krylov_load(wave, vertices, radius, rotation, position, t_stage, rho_g, kernel_data)
+        row = rows[_GRAVITY]
+        if row >= 0:
+            loads[row] = gravity_load(stage_state, weight)
+        row = rows[_MEMORY]
+        if row >= 0:
+            offsets, matrices, forward_speed, pitch, filter_state, velocities, filters, corner = memory
+            transition, gain = filters[memory_stage]
+            loads[row] = _memory_body_load(stage_state, offsets[memory_stage], matrices[memory_stage], forward_speed,
+                                           pitch, filter_state, velocities, transition, gain, corner)
+        row = rows[_DIFFRACTION]
+        if row >= 0:
+            if diffraction[0].size:
+                loads[row] = _component_sum(*diffraction[:6], stage_state[X], stage_state[Y], t_stage)
+            else:
+                loads[row] = 0.0
+        row = rows[_ROLL]
+        if row >= 0:
+            loads[row] = 0.0
+            loads[row, ROLL] = roll_damping_moment(stage_state, t_stage, *roll)
+        u, v, r = stage_state[SURGE_VELOCITY], stage_state[SWAY_VELOCITY], stage_state[YAW_RATE]
+        row = rows[_HULL]
+        if row >= 0:
+            _planar(loads, row, hull_force_kernel(u, v, r, *hull))
+        row = rows[_RUDDER]
+        if row >= 0:
+            angle, arguments = rudder
+            _planar(loads, row, rudder_force_kernel(u, v, r, angle, *arguments))
+        row = rows[_PROPELLER]
+        if row >= 0:
+            x_g, length, arguments = propeller
+            surge, pitch_moment, yaw_moment = propeller_force_kernel(u, v, r, x_g, length, *arguments)
+            loads[row] = 0.0
+            loads[row, 0], loads[row, 4], loads[row, 5] = surge, pitch_moment, yaw_moment
+        row = rows[_DRIFT]
+        if row >= 0:
+            if drift[0].size:
+                loads[row] = drift_body_load(*drift[:6], stage_state, t_stage)
+            else:
+                loads[row] = 0.0
         total = np.zeros(6)
         for row in range(loads.shape[0]):
             total += loads[row]
@@ -212,6 +203,8 @@ _RUDDER_DATA_SIZE = 13
 """The length of ``RudderParameters.kernel_data`` (A_R, H_R, x_R, f_α, ε, κ, γ_R⁺, γ_R⁻, ℓ'_R, t_R, a_H, x_H, z)."""
 
 _NO_ROWS = np.zeros((0,))
+_NO_COMPONENTS = np.zeros((0,))
+_NO_COMPONENTS.setflags(write=False)  # as a wave field's read-only component arrays, so that the types agree
 _NO_MATRIX = np.zeros((6, 0))
 
 
@@ -224,8 +217,8 @@ def _placeholders() -> dict[int, tuple]:
     no_propeller = (0.0, 1.0, (_NO_PROPELLER, _NO_REVOLUTIONS, ((0.0, 0.0, 0.0),), 0.0))
     no_filters = tuple((np.zeros((2, 2)), np.zeros(2)) for _ in range(3))
     no_memory = (np.zeros((3, 5)), np.zeros((3, 5, 15)), 0.0, 0.0, np.zeros((5, 2)), np.zeros(5), no_filters, 0.0)
-    no_transfers = (_NO_ROWS,) * 4 + (_NO_MATRIX, _NO_MATRIX, math.nan, math.nan, 0.0, 0.0)
-    no_drift = (_NO_ROWS,) * 5 + (_NO_MATRIX, math.nan, math.nan, 0.0, 0.0)
+    no_transfers = (_NO_COMPONENTS,) * 4 + (_NO_MATRIX, _NO_MATRIX, math.nan, math.nan, 0.0, 0.0)
+    no_drift = (_NO_COMPONENTS,) * 5 + (_NO_MATRIX, math.nan, math.nan, 0.0, 0.0)
     no_roll = (False, 0.0, 0.0, 0.0, 0.0, _NO_ROWS, _NO_ROWS, _NO_ROWS, _NO_ROWS, np.zeros(2, dtype=np.int64))
     return {_GRAVITY: (0.0,), _MEMORY: no_memory, _DIFFRACTION: no_transfers, _ROLL: no_roll, _HULL: no_hull,
             _RUDDER: no_rudder, _PROPELLER: no_propeller, _DRIFT: no_drift}
