@@ -53,6 +53,8 @@ for case, waves in seas.items():
             fk.force(state, 0.0)
         best = min(best, (time.perf_counter() - start) / 200)
     out[case + "_froude_krylov_us"] = 1e6 * best
+import ship_sim_ros
+out["package"] = ship_sim_ros.__file__
 print(json.dumps(out))
 """
 
@@ -61,9 +63,14 @@ def measure(tree: Path, duration: float) -> dict[str, float]:
     """One process of ``tree``'s package: the cases' times (keys ``a_step_us``, ``b_step_us``, ``c_ours_ms``, ...)."""
     env = dict(os.environ, PYTHONPATH=str(tree),
                SHIP_SIM_CACHE=os.environ.get("SHIP_SIM_CACHE", "/tmp/ship_sim_bench") + "_" + tree.name)
-    done = subprocess.run([sys.executable, "-c", _CASES, str(duration)], env=env, check=True, capture_output=True,
-                          text=True)
-    return json.loads(done.stdout.strip().splitlines()[-1])
+    # cwd: ``python -c`` puts the working directory first on sys.path, which would shadow PYTHONPATH.
+    done = subprocess.run([sys.executable, "-c", _CASES, str(duration)], env=env, cwd=tree, check=True,
+                          capture_output=True, text=True)
+    result = json.loads(done.stdout.strip().splitlines()[-1])
+    package = Path(result.pop("package")).resolve()
+    if not package.is_relative_to(tree):
+        raise RuntimeError(f"the process for {tree} imported ship_sim_ros from {package}")
+    return result
 
 
 def main() -> None:
