@@ -224,10 +224,20 @@ def _placeholders() -> dict[int, tuple]:
             _RUDDER: no_rudder, _PROPELLER: no_propeller, _DRIFT: no_drift}
 
 
+_KIND_CLASSES = ((FroudeKrylovRestoring, _FK), (Gravity, _GRAVITY), (MemoryForce, _MEMORY),
+                 (DiffractionForce, _DIFFRACTION), (RollDampingForce, _ROLL), (HullManoeuvringForce, _HULL),
+                 (RudderForce, _RUDDER), (PropellerForce, _PROPELLER), (WaveDriftForce, _DRIFT))
+"""The classes of :data:`KINDS` (exactly these: a subclass may load differently)."""
+
+_KERNEL_FORCES = {cls: cls.force for cls, _ in _KIND_CLASSES}
+"""The ``force`` methods whose kernels :func:`rk4_step` calls."""
+
+
 def _own_force(model) -> bool:
-    """Whether ``model``'s ``force`` was replaced on the instance (a test's patch): then its class's kernel is not
-    its load, and its ``force`` is called from Python (a fallback row; the Python loop where patched later)."""
-    return "force" in getattr(model, "__dict__", ())
+    """Whether ``model``'s ``force`` was replaced (a test's patch, on the instance or on its class): then its
+    kernel is not its load, and its ``force`` is called from Python (a fallback row; the Python loop where patched
+    after the step was built)."""
+    return "force" in getattr(model, "__dict__", ()) or type(model).force is not _KERNEL_FORCES[type(model)]
 
 
 def _cached(value: float | None) -> float:
@@ -245,11 +255,8 @@ class CompiledStep:
         self.rows = np.full(len(KINDS), -1, dtype=np.int64)
         self.python_rows = np.zeros(n, dtype=bool)
         self._by_kind: dict[int, object] = {}
-        kinds = ((FroudeKrylovRestoring, _FK), (Gravity, _GRAVITY), (MemoryForce, _MEMORY),
-                 (DiffractionForce, _DIFFRACTION), (RollDampingForce, _ROLL), (HullManoeuvringForce, _HULL),
-                 (RudderForce, _RUDDER), (PropellerForce, _PROPELLER), (WaveDriftForce, _DRIFT))
         for row, model in enumerate(self.models):
-            kind = next((k for cls, k in kinds if type(model) is cls), None)
+            kind = next((k for cls, k in _KIND_CLASSES if type(model) is cls), None)
             if (kind is None or kind in self._by_kind or (kind == _FK and model is not froude_krylov)
                     or _own_force(model)):
                 self.python_rows[row] = True
