@@ -3,6 +3,7 @@
 models it does not know."""
 
 import copy
+import dataclasses
 import math
 
 import numpy as np
@@ -70,11 +71,16 @@ def _assert_same_run(compiled: Simulation, python: Simulation, steps: int) -> No
         np.testing.assert_allclose(compiled.state, python.state, rtol=1e-12, atol=1e-12)
 
 
-@pytest.mark.parametrize("model", ["5dof", "6dof"])
-def test_the_compiled_step_gives_every_force_models_own_load_in_an_irregular_sea_with_drift(roro, sea, cache, model):
+@pytest.mark.parametrize("model, memory", [("5dof", "convolution"), ("6dof", "convolution"),
+                                           ("5dof", "state_space")])
+def test_the_compiled_step_gives_every_force_models_own_load_in_an_irregular_sea_with_drift(roro, sea, cache, model,
+                                                                                           memory):
     """Each force model's load at every step's start, and the motion, are the Python loop's to round-off, over
-    300 steps of a turn (the heading changes by more than the transfer functions' tolerances, 0.5° and 1°)."""
-    compiled = _simulation(roro, sea, model, cache)
+    300 steps of a turn (the heading changes by more than the transfer functions' tolerances, 0.5° and 1°), with
+    either radiation memory."""
+    ship = dataclasses.replace(roro, radiation=dataclasses.replace(roro.radiation, memory=memory))
+    compiled = _simulation(ship, sea, model, cache)
+    assert compiled.dynamics.force_models[2].memory == memory
     step = compiled._compiled
     assert step is not None and not step.python_rows.any()
     names = {m.name for m in compiled.dynamics.force_models}
