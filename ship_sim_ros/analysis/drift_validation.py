@@ -34,6 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..physics.common.kinematics import SURGE_VELOCITY
 from ..physics.vessel.ship import RollDampingSpecification, Ship
 from .validation import ValidationCheck
 
@@ -283,7 +284,7 @@ def roro_speed_loss(config: Path) -> list[dict]:
             if simulation.t >= case["average_from_s"]:
                 for name, load in simulation.last_forces.items():
                     sums[name] = sums.get(name, 0.0) + float(load[0])
-                u_sum += float(simulation.state[6])
+                u_sum += float(simulation.state[SURGE_VELOCITY])
                 count += 1
         row = {"case": label, "mean_speed_mps": u_sum / count, "speed_loss": 1.0 - u_sum / count / speed,
                **{f"{name}_X_kN": value / count / 1e3 for name, value in sums.items()}}

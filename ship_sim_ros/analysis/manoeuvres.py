@@ -86,7 +86,7 @@ import numpy as np
 
 from ..io.cache import default_cache_directory
 from ..io.scenario import SeaSpec, wave_field
-from ..physics.common.kinematics import initial_state
+from ..physics.common.kinematics import HEAVE_VELOCITY, PITCH, ROLL, SURGE_VELOCITY, SWAY_VELOCITY, YAW, initial_state
 from ..physics.control.schedules import (
     CONSTANT_SCHEDULE,
     ZIGZAG_SCHEDULE,
@@ -705,8 +705,8 @@ def turning_circle_drift(times: np.ndarray, x: np.ndarray, y: np.ndarray, headin
 
 def horizontal_speed(states: np.ndarray) -> np.ndarray:
     """Speed of G over ground in the horizontal plane [m/s] from (N, 12) states: |(R ν)_xy| with R = Rz Ry Rx."""
-    phi, theta, psi = states[:, 3], states[:, 4], states[:, 5]
-    u, v, w = states[:, 6], states[:, 7], states[:, 8]
+    phi, theta, psi = states[:, ROLL], states[:, PITCH], states[:, YAW]
+    u, v, w = states[:, SURGE_VELOCITY], states[:, SWAY_VELOCITY], states[:, HEAVE_VELOCITY]
     cf, sf, ct, st, cp, sp = np.cos(phi), np.sin(phi), np.cos(theta), np.sin(theta), np.cos(psi), np.sin(psi)
     vx = cp * ct * u + (cp * st * sf - sp * cf) * v + (cp * st * cf + sp * sf) * w
     vy = sp * ct * u + (sp * st * sf + cp * cf) * v + (sp * st * cf - cp * sf) * w
@@ -893,7 +893,7 @@ def simulate_manoeuvre(ship: Ship, speed: float, *, turning_circle: float | None
         times.append(simulation.t)
         states.append(simulation.state.copy())
         angles.append(built.rudder.angle)
-        change = abs(simulation.state[5] - state[5])
+        change = abs(simulation.state[YAW] - state[YAW])
         if turning_circle is not None and change >= final_change:
             break
         if zigzag is not None:

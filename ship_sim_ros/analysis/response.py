@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..io.cache import default_cache_directory
-from ..physics.common.kinematics import initial_state
+from ..physics.common.kinematics import PITCH, ROLL, Z, initial_state
 from ..physics.control.autopilot import AutopilotController, HeadingAutopilot
 from ..physics.dynamics.assembly import MODELS, ModelOptions, build_wave_induced_model
 from ..physics.dynamics.rigid_body import ForceModel, Simulation, SimulationResult
@@ -193,8 +193,8 @@ def motion_statistics(states: np.ndarray, z_equilibrium: float, times: np.ndarra
                       wave_phase: np.ndarray | None = None) -> dict[str, MotionStatistics]:
     """Heave (m from equilibrium), roll and pitch (deg) statistics of a block of states; with the block's ``times``
     and ``encounter_omega`` (and the ``wave_phase`` met) also their :func:`harmonic_analysis`."""
-    series = {"heave": states[:, 2] - z_equilibrium, "roll": np.degrees(states[:, 3]),
-              "pitch": np.degrees(states[:, 4])}
+    series = {"heave": states[:, Z] - z_equilibrium, "roll": np.degrees(states[:, ROLL]),
+              "pitch": np.degrees(states[:, PITCH])}
     analyse = times is not None and encounter_omega is not None
     return {name: MotionStatistics(float(v.mean()), float(v.min()), float(v.max()),
                                    harmonic_analysis(times, v, encounter_omega, wave_phase=wave_phase)

@@ -21,7 +21,7 @@ import math
 import numba
 import numpy as np
 
-from ..common.kinematics import rotation_matrix
+from ..common.kinematics import PITCH, POSITION, ROLL, YAW, rotation_matrix
 from ..common.vector_math import COS_ARGUMENT_LIMIT, vector_cos
 from ..geometry.hull import TriangleMesh
 from ..geometry.wetted_surface import WettedSurfaceIntegrator, wetted_loads
@@ -145,13 +145,13 @@ class FroudeKrylovRestoring:
         self._kernel_data = self.integrator.kernel_data
 
     def force(self, state: np.ndarray, t: float) -> np.ndarray:
-        rotation = rotation_matrix(state[3], state[4], state[5])
+        rotation = rotation_matrix(state[ROLL], state[PITCH], state[YAW])
         if self._regular is not None:
-            return _regular_wave_loads(self._vertices, self._radius, rotation, state[:3], t, self._regular,
+            return _regular_wave_loads(self._vertices, self._radius, rotation, state[POSITION], t, self._regular,
                                        self._rho_g, *self._kernel_data)
         if self._components is not None:
-            return _irregular_wave_loads(self._vertices, rotation, state[:3], t, self._components, self._rho_g,
+            return _irregular_wave_loads(self._vertices, rotation, state[POSITION], t, self._components, self._rho_g,
                                          *self._kernel_data)
-        x, y, z = self.integrator.world_coordinates(rotation, state[:3])
+        x, y, z = self.integrator.world_coordinates(rotation, state[POSITION])
         elevation, pressure = self.wave.elevation_and_pressure(x, y, z, t, self.rho)
         return self.integrator.loads(elevation - z, pressure)
