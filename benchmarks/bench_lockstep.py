@@ -108,7 +108,8 @@ def run_demo(duration: float) -> dict:
 
 def offline_rate(scenario_path: Path, duration: float) -> float:
     """Sim seconds per wall second of the offline run (library autopilot, no ROS)."""
-    from ship_sim_ros.io.scenario import build_simulation, load_scenario
+    from ship_sim_ros.io.scenario import load_scenario
+    from ship_sim_ros.simulation import build_simulation
 
     run = build_simulation(load_scenario(scenario_path))
     sim = run.simulation

@@ -76,7 +76,8 @@ def table2_run(job: dict) -> dict:
 
 def irregular_run(job: dict) -> dict:
     """The shipped irregular scenario with ``job['model']`` for ``job['duration']`` s."""
-    from ship_sim_ros.io.scenario import build_simulation, load_scenario
+    from ship_sim_ros.io.scenario import load_scenario
+    from ship_sim_ros.simulation import build_simulation
 
     scenario = replace(load_scenario(IRREGULAR), model=job["model"])
     return {**job, **_pitch_record(build_simulation(scenario).simulation, job["duration"])}

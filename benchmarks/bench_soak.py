@@ -38,8 +38,9 @@ def resident_memory_bytes() -> int:
 
 
 def soak(steps: int, model: str) -> dict:
-    from ship_sim_ros.io.scenario import build_simulation, load_scenario
+    from ship_sim_ros.io.scenario import load_scenario
     from ship_sim_ros.physics.dynamics.rigid_body import SimulationDiverged
+    from ship_sim_ros.simulation import build_simulation
 
     scenario = replace(load_scenario(SCENARIO), model=model)
     simulation = build_simulation(scenario).simulation

@@ -26,7 +26,7 @@ __version__ = "0.1.0"
 _API = {
     "load_ship": "ship_sim_ros.io.ship_file",
     "load_scenario": "ship_sim_ros.io.scenario",
-    "build_simulation": "ship_sim_ros.io.scenario",
+    "build_simulation": "ship_sim_ros.simulation",
     "Simulation": "ship_sim_ros.physics.dynamics.rigid_body",
     "WaveField": "ship_sim_ros.physics.sea.waves",
     "MODELS": "ship_sim_ros.physics.dynamics.assembly",

@@ -150,7 +150,7 @@ def turning_circle_against_shipmmg(duration: float = 80.0, dt: float = 0.1, repe
 
 
 _STARTUP = ("import time, sys; t0 = float(sys.argv[1]); "
-            "from ship_sim_ros.io.scenario import load_scenario, build_simulation; "
+            "from ship_sim_ros.io.scenario import load_scenario; from ship_sim_ros.simulation import build_simulation; "
             "run = build_simulation(load_scenario('scenarios/default.yaml')); run.simulation.step(); "
             "print(time.time() - t0)")
 

@@ -125,8 +125,9 @@ def write_result_csv(path: Path, result: SimulationResult, z_equilibrium: float)
 
 def _cmd_run(args: argparse.Namespace) -> int:
     from .analysis.response import irregular_summary, response_summary, surge_summary
-    from .io.scenario import build_simulation, load_scenario
+    from .io.scenario import load_scenario
     from .physics.dynamics.assembly import MODELS
+    from .simulation import build_simulation
 
     scenario = load_scenario(args.scenario)
     duration = scenario.duration if args.duration is None else args.duration
@@ -585,8 +586,9 @@ def _cmd_manoeuvre(args: argparse.Namespace) -> int:
 
 def _cmd_stability(args: argparse.Namespace) -> int:
     from .analysis.stability import detect_parametric_roll
-    from .io.scenario import build_simulation, load_scenario
+    from .io.scenario import load_scenario
     from .physics.sea.waves import encounter_frequency, wavenumber
+    from .simulation import build_simulation
 
     scenario = load_scenario(args.scenario)
     duration = scenario.duration if args.duration is None else args.duration
@@ -596,7 +598,7 @@ def _cmd_stability(args: argparse.Namespace) -> int:
     if sea.kind == "calm":
         raise CliError(f"{scenario.source}: sea.type: expected a regular or irregular sea for a parametric-roll "
                        "check, found calm")
-    omega = sea.frequency if sea.kind == "regular" else 2.0 * math.pi / sea.peak_period
+    omega = sea.representative_frequency
     k = float(wavenumber(omega, scenario.water_depth, scenario.ship.gravity))
     omega_e = abs(float(encounter_frequency(omega, k, scenario.speed, sea.relative_heading)))
     if omega_e < 1e-3:

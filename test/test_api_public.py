@@ -10,11 +10,12 @@ import ship_sim_ros
 
 
 def test_every_public_name_resolves_to_the_module_that_defines_it():
-    from ship_sim_ros.io.scenario import build_simulation, load_scenario
+    from ship_sim_ros.io.scenario import load_scenario
     from ship_sim_ros.io.ship_file import load_ship
     from ship_sim_ros.physics.dynamics.assembly import MODELS
     from ship_sim_ros.physics.dynamics.rigid_body import Simulation
     from ship_sim_ros.physics.sea.waves import WaveField
+    from ship_sim_ros.simulation import build_simulation
 
     expected = {"load_ship": load_ship, "load_scenario": load_scenario, "build_simulation": build_simulation,
                 "Simulation": Simulation, "WaveField": WaveField, "MODELS": MODELS}

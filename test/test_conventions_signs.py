@@ -5,9 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from ship_sim_ros.io.scenario import SeaSpec, wave_field
+from ship_sim_ros.io.scenario import SeaSpec
 from ship_sim_ros.physics.common.kinematics import rotation_matrix
 from ship_sim_ros.physics.sea.waves import WaveField, encounter_frequency, wavenumber
+from ship_sim_ros.simulation import wave_field
 
 
 def test_positive_roll_lifts_the_port_side():

@@ -24,8 +24,9 @@ import pytest
 from ros_harness import DATA, ROOT, NodeProcess, Probe, stamp_ns
 from ros_test_support import reserve_domain_id
 
-from ship_sim_ros.io.scenario import build_simulation, load_scenario
+from ship_sim_ros.io.scenario import load_scenario
 from ship_sim_ros.physics.common.kinematics import wrap_heading
+from ship_sim_ros.simulation import build_simulation
 
 pytest.importorskip("rclpy")
 

@@ -18,8 +18,9 @@ import pytest
 from ros_harness import DATA, ROOT, ros_environment
 from ros_test_support import reserve_domain_id, wait_for
 
-from ship_sim_ros.io.scenario import build_simulation, load_scenario
+from ship_sim_ros.io.scenario import load_scenario
 from ship_sim_ros.launch import demo
+from ship_sim_ros.simulation import build_simulation
 
 pytest.importorskip("rclpy")
 

@@ -57,8 +57,9 @@ def test_wave_marker_vertices_lie_on_the_incident_wave_surface():
     """The wave marker as sent (its serialized bytes, decoded by rclpy): every vertex on the scenario's incident
     wave at the marker's time, coloured by its elevation, two triangles a cell; the stamp is the state's."""
     pytest.importorskip("visualization_msgs")
-    from ship_sim_ros.io.scenario import build_simulation, load_scenario
+    from ship_sim_ros.io.scenario import load_scenario
     from ship_sim_ros.nodes.live_view import LiveView
+    from ship_sim_ros.simulation import build_simulation
 
     class Publisher:
         def __init__(self) -> None:

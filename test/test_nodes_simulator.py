@@ -17,11 +17,12 @@ import yaml
 from ros_harness import DATA, ROOT, NodeProcess, Probe, ros_arguments, ros_environment, stamp_ns
 from ros_test_support import reserve_domain_id
 
-from ship_sim_ros.io.scenario import build_simulation, load_scenario, wave_field
+from ship_sim_ros.io.scenario import load_scenario
 from ship_sim_ros.nodes.simulator import PARAMETERS
 from ship_sim_ros.physics.common.constants import GRAVITY
 from ship_sim_ros.physics.common.kinematics import quaternion_from_euler, wrap_heading
 from ship_sim_ros.physics.sea.waves import wavenumber
+from ship_sim_ros.simulation import build_simulation, wave_field
 
 pytest.importorskip("rclpy")
 

@@ -87,3 +87,20 @@ def test_infinite_water_depth_is_deep_water(tmp_path):
                          ids=lambda p: p.name)
 def test_every_shipped_scenario_is_plausible(path):
     assert load_scenario(path).duration > 0
+
+
+def test_the_sea_gives_the_frequency_and_direction_that_stand_for_it(tmp_path):
+    """ω of a regular sea, the spectral peak 2π/T_p of an irregular one, none in calm water; β = ψ + μ is the
+    direction of the wave field the simulation is built with."""
+    from ship_sim_ros.simulation import wave_field
+
+    default = _load(tmp_path, _scenario())
+    assert default.sea.representative_frequency == 0.55
+    heading = math.radians(20.0)
+    assert default.sea.direction(heading) == pytest.approx(heading + math.radians(30.0), abs=1e-15)
+    assert float(wave_field(default.sea, heading).direction[0]) == default.sea.direction(heading)
+    irregular = _load(tmp_path, _scenario("roro_irregular_beam.yaml")).sea
+    assert irregular.representative_frequency == pytest.approx(2.0 * math.pi / irregular.peak_period, rel=1e-15)
+    calm = _scenario()
+    calm["sea"] = {"type": "calm"}
+    assert _load(tmp_path, calm).sea.representative_frequency is None

@@ -85,7 +85,7 @@ import numba
 import numpy as np
 
 from ..io.cache import default_cache_directory
-from ..io.scenario import SeaSpec, wave_field
+from ..io.scenario import SeaSpec
 from ..physics.common.kinematics import initial_state
 from ..physics.control.schedules import (
     CONSTANT_SCHEDULE,
@@ -111,6 +111,7 @@ from ..physics.manoeuvring.rudder import RudderActuator, RudderForce, rudder_loa
 from ..physics.sea.waves import WaveField
 from ..physics.vessel.manoeuvring_data import MMGHullCoefficients, PropellerParameters, RudderParameters
 from ..physics.vessel.ship import Ship
+from ..simulation import wave_field
 
 __all__ = [
     "TurningCircleMeasures",
@@ -799,7 +800,7 @@ def manoeuvre_waves(sea: WaveField | SeaSpec | None, heading: float = 0.0,
                     water_depth: float = math.inf) -> WaveField:
     """The incident waves of a manoeuvre: a :class:`WaveField` as given (directions β absolute, world ENU), a
     scenario's :class:`SeaSpec` with its relative heading μ taken from the approach course ``heading`` (β = ψ0 + μ,
-    :func:`ship_sim_ros.io.scenario.wave_field`) in water of depth ``water_depth``, or calm water (None)."""
+    :func:`ship_sim_ros.simulation.wave_field`) in water of depth ``water_depth``, or calm water (None)."""
     if sea is None:
         return WaveField.calm(water_depth)
     if isinstance(sea, WaveField):
@@ -857,7 +858,7 @@ def simulate_manoeuvre(ship: Ship, speed: float, *, turning_circle: float | None
     if not waves.n_components:
         wave_direction = None
     elif isinstance(sea, SeaSpec):
-        wave_direction = (heading + sea.relative_heading) % (2.0 * math.pi)
+        wave_direction = sea.direction(heading) % (2.0 * math.pi)
     else:
         wave_direction = float(waves.direction[int(np.argmax(waves.amplitude))]) % (2.0 * math.pi)
     if dt is None:

@@ -1,4 +1,5 @@
-"""Scenario files (YAML): a ship, a sea, a speed and heading, and the run settings; and the simulation they define.
+"""Scenario files (YAML): a ship, a sea, a speed and heading, and the run settings (the simulation they define is
+:func:`ship_sim_ros.simulation.build_simulation`).
 
 Layout::
 
@@ -82,20 +83,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..physics.common.constants import GRAVITY
-from ..physics.common.kinematics import initial_state
-from ..physics.control.autopilot import AutopilotController, HeadingAutopilot
-from ..physics.dynamics.assembly import MODELS, ModelOptions, WaveInducedModel, build_model
-from ..physics.dynamics.rigid_body import Simulation
-from ..physics.sea.spectra import SPECTRA, irregular_sea
-from ..physics.sea.waves import WaveField, wavenumber
-from ..physics.vessel.hydrostatics import Equilibrium
+from ..physics.dynamics.assembly import MODELS, ModelOptions
+from ..physics.sea.spectra import SPECTRA
+from ..physics.sea.waves import wavenumber
 from ..physics.vessel.ship import Ship
-from .cache import default_cache_directory
 from .config import ConfigError, ConfigNode, load_yaml, resolve_config_path
 from .ship_file import load_ship
 
-__all__ = ["SeaSpec", "ControlSpec", "Scenario", "ScenarioSimulation", "CONTROL_MODES", "load_scenario",
-           "build_simulation", "wave_field"]
+__all__ = ["SeaSpec", "ControlSpec", "Scenario", "CONTROL_MODES", "load_scenario"]
 
 KNOT = 1852.0 / 3600.0
 CONTROL_MODES = ("autopilot", "fixed_rudder", "external")
@@ -144,6 +139,18 @@ class SeaSpec:
         if self.kind == "regular":
             return 2.0 * math.pi / self.frequency
         return self.peak_period if self.kind == "irregular" else None
+
+    @property
+    def representative_frequency(self) -> float | None:
+        """The frequency that stands for the sea: ω (regular) or the spectral peak 2π/T_p (irregular) [rad/s]; None
+        in calm water."""
+        period = self.period
+        return None if period is None else (self.frequency if self.kind == "regular" else 2.0 * math.pi / period)
+
+    def direction(self, ship_heading: float) -> float:
+        """The (mean) wave direction β = ψ + μ for a ship heading ψ = ``ship_heading``, world ENU (the direction the
+        waves travel towards, docs/conventions.md) [rad]."""
+        return ship_heading + self.relative_heading
 
 
 @dataclass(frozen=True)
@@ -305,55 +312,3 @@ def _read_control(node: ConfigNode, max_rudder_deg: float) -> ControlSpec:
                                                        maximum=max_rudder_deg)))
     node.finish()
     return spec
-
-
-def wave_field(sea: SeaSpec, ship_heading: float, depth: float = math.inf) -> WaveField:
-    """The incident wave field of ``sea`` for a ship heading ``ship_heading`` (β = ψ + μ)."""
-    direction = ship_heading + sea.relative_heading
-    if sea.kind == "calm":
-        return WaveField.calm()
-    if sea.kind == "regular":
-        return WaveField.regular(sea.amplitude, sea.frequency, direction, depth=depth)
-    return irregular_sea(sea.spectrum, sea.significant_height, sea.peak_period, direction, gamma=sea.gamma,
-                         spreading_s=sea.spreading_s, n_components=sea.components, seed=sea.seed, depth=depth)
-
-
-@dataclass
-class ScenarioSimulation:
-    """A scenario's simulation, with the wave field it runs in and the calm-water equilibrium it starts from.
-
-    ``model.rudder`` (5dof, 6dof) is the rudder whose ``command`` steers the ship: the ``autopilot`` sets it
-    before every step in the autopilot mode; in the external mode the caller (the simulator node) sets it.
-    """
-
-    scenario: Scenario
-    simulation: Simulation
-    waves: WaveField
-    equilibrium: Equilibrium
-    model: WaveInducedModel
-    autopilot: HeadingAutopilot | None = None
-
-
-def build_simulation(scenario: Scenario) -> ScenarioSimulation:
-    """The simulation of a scenario, started from the calm-water equilibrium plus the initial disturbance."""
-    ship = scenario.ship
-    waves = wave_field(scenario.sea, scenario.heading, scenario.water_depth)
-    model = build_model(ship, waves, scenario.speed, scenario.time_step, scenario.model, scenario.options,
-                        cache_dir=default_cache_directory())
-    eq = model.equilibrium
-    state = initial_state(eq, speed=scenario.speed, heading=scenario.heading,
-                          heave=scenario.initial.get("heave", 0.0), roll=scenario.initial.get("roll", 0.0),
-                          pitch=scenario.initial.get("pitch", 0.0))
-    controllers = []
-    autopilot = None
-    control = scenario.control
-    if model.rudder is not None:
-        if control.mode == "autopilot":
-            setpoint = scenario.heading if control.heading_setpoint is None else control.heading_setpoint
-            autopilot = HeadingAutopilot(control.c1, control.c2, control.ci, setpoint,
-                                         max_rudder=model.rudder.actuator.max_angle)
-            controllers.append(AutopilotController(autopilot, model.rudder))
-        elif control.mode == "fixed_rudder":
-            model.rudder.command = control.rudder
-    simulation = Simulation(model.dynamics, state, dt=scenario.time_step, controllers=controllers)
-    return ScenarioSimulation(scenario, simulation, waves, eq, model, autopilot)

@@ -5,7 +5,7 @@ Usage (defaults in config/simulator.yaml)::
     ros2 run ship_sim_ros simulator --ros-args -r __ns:=/ship1 --params-file config/simulator.yaml \
         -p scenario:=config/scenarios/default.yaml -p mode:=fast
 
-It builds the scenario's simulation (:func:`ship_sim_ros.io.scenario.build_simulation`, control mode forced to
+It builds the scenario's simulation (:func:`ship_sim_ros.simulation.build_simulation`, control mode forced to
 ``external``: the rudder follows ``rudder/command``) with the time step ``dt`` and integrates it with fixed RK4
 steps, paced in ``realtime``, at ``real_time_factor`` (``rtf``) or as fast as possible (``fast``). Every message
 is stamped with sim time (0 at the start). Topics are relative, so a namespace applies; ``/clock`` is absolute.
@@ -191,8 +191,8 @@ class SimulatorNode:
         self.wave_omega = self.wave_number = 0.0
         self.pub_relative_direction = self.pub_encounter = None
         if sea.kind != "calm":
-            self.wave_direction = run.scenario.heading + sea.relative_heading
-            self.wave_omega = sea.frequency if sea.kind == "regular" else 2.0 * math.pi / sea.peak_period
+            self.wave_direction = sea.direction(run.scenario.heading)
+            self.wave_omega = sea.representative_frequency
             self.wave_number = float(wavenumber(self.wave_omega, run.scenario.water_depth))
             self.pub_relative_direction = node.create_publisher(Float64, "wave/relative_direction", qos)
             self.pub_encounter = node.create_publisher(Float64, "wave/encounter_period", qos)
@@ -384,7 +384,8 @@ def build_simulator(run: NodeRun) -> SimulatorNode:
     values = declare_parameters(node, PARAMETERS, runtime_changes=True)
     warn_unknown_parameters(node, PARAMETERS)
     expand_subscriptions(node, values["wait_for_subscribers"], [])  # the names checked before the model is built
-    from ..io.scenario import build_simulation, load_scenario  # scipy: imported once the parameters are known good
+    from ..io.scenario import load_scenario  # scipy: imported once the parameters are known good
+    from ..simulation import build_simulation
 
     scenario_path = resolve_config_path(values["scenario"])
     if not Path(scenario_path).is_file():
