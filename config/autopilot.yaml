@@ -4,7 +4,7 @@
 /**:
   ros__parameters:
     rate_hz: 10.0                # command rate on the node's clock (sim time with use_sim_time); dt = 1/rate_hz
-    respond_to_state: false      # true: answer each published state once (the simulator's lockstep), no timer
+    respond_to_state: false      # true: answer each published state (heading + odom) once (lockstep), no timer
     c1: 0.88                     # heading gain [rad/rad] (Koskinen 2012, Appendix B, test 2); runtime
     c2_s: 0.85                   # yaw-rate gain [s]; runtime
     ci_per_s: 0.0                # integral gain [1/s]; 0 = off; runtime

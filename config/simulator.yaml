@@ -5,12 +5,15 @@
   ros__parameters:
     scenario: scenarios/default.yaml   # absolute, relative to the working folder, or under config/
     dt: 0.02                           # RK4 time step [s]; replaces the scenario's time_step_s
-    publish_rate_hz: 50.0              # state publication rate in sim time (a whole number of steps)
+    publish_rate_hz: 50.0              # what a controller reads (odom, heading) per sim second; lockstep: every
+                                       # control period instead (each rate: a whole number of steps of dt)
+    viewer_rate_hz: 10.0               # pose, twist, rudder/angle and wave/* per sim second (the recorder's /tf)
+    diagnostics_rate_hz: 5.0           # wrench/*, sim/real_time_factor and sim/step_cost_s per sim second
     mode: realtime                     # realtime | fast (as fast as possible) | rtf (real_time_factor); runtime
     real_time_factor: 1.0              # sim seconds per wall second in mode rtf (at most 1000); runtime
     lockstep: false                    # advance only when the command for the published state has arrived
     lockstep_timeout_s: 1.0            # lockstep: wall time to wait for that command; 0 = forever
-    control_period_s: 0.0              # lockstep: sim time between published states, a multiple of dt; 0 = dt
+    control_period_s: 0.0              # lockstep: sim time between exchanges, a multiple of dt; 0 = dt
     command_timeout_s: 1.0             # sim time without a command before the policy applies; 0 = never
     command_timeout_policy: hold       # hold (keep the last command) | centre (rudder to midships)
     publish_clock: false               # publish /clock after every step (for nodes with use_sim_time)

@@ -24,8 +24,9 @@ Control law (angles in rad, positive rudder = trailing edge to starboard = starb
 The steering gear limits what RRD can do: the ship files' rate limit (2.32°/s full scale, the SOLAS minimum)
 lets the rudder follow only a few degrees at the roll frequency; RRD ships are fitted with 15-20°/s gears.
 
-Topics (relative, so ``-r __ns:=`` applies): subscribes ``heading`` (std_msgs/Float64), ``twist``
-(geometry_msgs/TwistStamped: ``angular.x`` = p, ``angular.z`` = r); publishes ``rudder/command_stamped``
+Topics (relative, so ``-r __ns:=`` applies): subscribes ``heading`` (std_msgs/Float64), ``odom``
+(nav_msgs/Odometry: ``twist.twist.angular.x`` = p, ``.angular.z`` = r; the simulator sends both at every lockstep
+exchange); publishes ``rudder/command_stamped``
 (geometry_msgs/Vector3Stamped, ``vector.x`` = δ, stamped with the state it answers), once per published state.
 The stamp lets the simulator's lockstep match each answer to its state exactly, even after a late answer. With
 ``-p stamped:=false`` it publishes std_msgs/Float64 on ``rudder/command`` instead.
@@ -61,10 +62,11 @@ class RudderRollDampingLaw:
 
 
 class RudderRollDampingController:
-    """The node: pairs each ``twist`` with a ``heading`` received after the previous answer, and answers once."""
+    """The node: pairs each ``odom`` with a ``heading`` received after the previous answer, and answers once."""
 
     def __init__(self, node: Any) -> None:
-        from geometry_msgs.msg import TwistStamped, Vector3Stamped
+        from geometry_msgs.msg import Vector3Stamped
+        from nav_msgs.msg import Odometry
         from rcl_interfaces.msg import ParameterDescriptor
         from std_msgs.msg import Float64
 
@@ -82,12 +84,12 @@ class RudderRollDampingController:
         self.setpoint_known = setpoint is not None
         self.stamped = bool(node.declare_parameter("stamped", True).value)
         self.heading: float | None = None
-        self.twist: Any = None
+        self.odom: Any = None
         self.answered_stamp: tuple[int, int] | None = None
         self.answers = 0
         self.Float64, self.Vector3Stamped = Float64, Vector3Stamped
         node.create_subscription(Float64, "heading", self.on_heading, 10)
-        node.create_subscription(TwistStamped, "twist", self.on_twist, 10)
+        node.create_subscription(Odometry, "odom", self.on_odom, 10)
         if self.stamped:
             self.publisher = node.create_publisher(Vector3Stamped, "rudder/command_stamped", 10)
         else:
@@ -102,17 +104,17 @@ class RudderRollDampingController:
         self.heading = msg.data
         self.answer_if_ready()
 
-    def on_twist(self, msg: Any) -> None:
-        self.twist = msg
+    def on_odom(self, msg: Any) -> None:
+        self.odom = msg
         self.answer_if_ready()
 
     def answer_if_ready(self) -> None:
-        if self.heading is None or self.twist is None:
+        if self.heading is None or self.odom is None:
             return
-        stamp = (self.twist.header.stamp.sec, self.twist.header.stamp.nanosec)
+        stamp = (self.odom.header.stamp.sec, self.odom.header.stamp.nanosec)
         if stamp == self.answered_stamp:
             return
-        angular = self.twist.twist.angular
+        angular = self.odom.twist.twist.angular
         delta = self.law.command(self.heading, angular.z, angular.x)
         if not math.isfinite(delta):
             return
@@ -120,8 +122,8 @@ class RudderRollDampingController:
         self.heading = None
         if self.stamped:
             out = self.Vector3Stamped()
-            out.header.stamp = self.twist.header.stamp
-            out.header.frame_id = self.twist.header.frame_id
+            out.header.stamp = self.odom.header.stamp
+            out.header.frame_id = self.odom.child_frame_id
             out.vector.x = delta
         else:
             out = self.Float64(data=delta)

@@ -42,8 +42,9 @@ def wave_field(sea: SeaSpec, ship_heading: float, depth: float = math.inf) -> Wa
 class ScenarioSimulation:
     """A scenario's simulation, with the wave field it runs in and the calm-water equilibrium it starts from.
 
-    ``model.rudder`` (5dof, 6dof) is the rudder whose ``command`` steers the ship: the ``autopilot`` sets it
-    before every step in the autopilot mode; in the external mode the caller (the simulator node) sets it.
+    ``model.rudder`` (5dof, 6dof) is the rudder whose ``command`` steers the ship: in the autopilot mode the
+    ``autopilot`` sets it at each control instant (``control.rate_hz``) and it holds in between; in the external
+    mode the caller (the simulator node) sets it.
     """
 
     scenario: Scenario
@@ -72,7 +73,11 @@ def build_simulation(scenario: Scenario) -> ScenarioSimulation:
             setpoint = scenario.heading if control.heading_setpoint is None else control.heading_setpoint
             autopilot = HeadingAutopilot(control.c1, control.c2, control.ci, setpoint,
                                          max_rudder=model.rudder.actuator.max_angle)
-            controllers.append(AutopilotController(autopilot, model.rudder))
+            steps = control.steps_per_command(scenario.time_step)
+            if steps is None:
+                raise ValueError(f"control rate {control.rate:g} Hz: expected a period of a whole number of time "
+                                 f"steps of {scenario.time_step:g} s")
+            controllers.append(AutopilotController(autopilot, model.rudder, steps))
         elif control.mode == "fixed_rudder":
             model.rudder.command = control.rudder
     simulation = Simulation(model.dynamics, state, dt=scenario.time_step, controllers=controllers)

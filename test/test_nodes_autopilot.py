@@ -1,7 +1,7 @@
 """The autopilot node as a separate process over real DDS: the library law, its sign, sim time, bad parameters.
 
 Each test its own domain id (``reserve_domain_id``). The test process plays the simulator: it publishes heading
-and twist and reads rudder/command.
+and odom and reads rudder/command.
 """
 
 from __future__ import annotations
@@ -32,13 +32,13 @@ def probe():
     made.close()
 
 
-def twist_message(stamp_ns: int, yaw_rate: float, roll_rate: float = 0.0):
-    from geometry_msgs.msg import TwistStamped
+def odom_message(stamp_ns: int, yaw_rate: float, roll_rate: float = 0.0):
+    from nav_msgs.msg import Odometry
 
-    msg = TwistStamped()
+    msg = Odometry()
     msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(stamp_ns, 1_000_000_000)
-    msg.header.frame_id = "base_link"
-    msg.twist.angular.x, msg.twist.angular.z = roll_rate, yaw_rate
+    msg.header.frame_id, msg.child_frame_id = "odom", "base_link"
+    msg.twist.twist.angular.x, msg.twist.twist.angular.z = roll_rate, yaw_rate
     return msg
 
 
@@ -48,17 +48,17 @@ def test_default_parameter_file_matches_the_code():
 
 
 def test_answers_each_state_with_the_library_law(probe, tmp_path):
-    """respond_to_state: one command per (heading, twist) pair, equal to HeadingAutopilot, with the thesis sign."""
-    from geometry_msgs.msg import TwistStamped
+    """respond_to_state: one command per (heading, odom) pair, equal to HeadingAutopilot, with the thesis sign."""
+    from nav_msgs.msg import Odometry
     from std_msgs.msg import Float64
 
     commands = probe.subscribe("rudder/command", Float64)
     heading_pub = probe.publisher("heading", Float64)
-    twist_pub = probe.publisher("twist", TwistStamped)
+    odom_pub = probe.publisher("odom", Odometry)
     setpoint_pub = probe.publisher("heading/setpoint", Float64)
     probe.start(NodeProcess(AUTOPILOT, tmp_path, probe.domain_id, None, {"respond_to_state": True, "rate_hz": 50.0,
                                                           "heading_setpoint_deg": 10, "ci_per_s": 0.1}))
-    probe.wait_for(lambda: heading_pub.get_subscription_count() and twist_pub.get_subscription_count()
+    probe.wait_for(lambda: heading_pub.get_subscription_count() and odom_pub.get_subscription_count()
                    and setpoint_pub.get_subscription_count() and probe.node.count_publishers("/rudder/command"),
                    30.0, "the autopilot's topics")
     reference = HeadingAutopilot(0.88, 0.85, 0.1, math.radians(10.0))
@@ -67,9 +67,9 @@ def test_answers_each_state_with_the_library_law(probe, tmp_path):
     expected = []
     for k, (heading, yaw_rate) in enumerate(states):
         heading_pub.publish(Float64(data=heading))
-        twist_pub.publish(twist_message(k * 20_000_000, yaw_rate))
+        odom_pub.publish(odom_message(k * 20_000_000, yaw_rate))
         if math.isnan(heading):
-            continue  # ignored: no answer to a twist without a fresh, finite heading
+            continue  # ignored: no answer to an odom without a fresh, finite heading
         expected.append(reference.command(heading, yaw_rate, 0.02))
         count = len(expected)
         probe.wait_for(lambda: len(commands) >= count, 10.0, f"the answer to state {k}")  # noqa: B023
@@ -81,7 +81,7 @@ def test_answers_each_state_with_the_library_law(probe, tmp_path):
     setpoint_pub.publish(Float64(data=math.radians(12.0)))
     probe.wait_for(lambda: "heading set-point 12.00" in probe.processes[0].output(), 10.0, "the new set-point")
     heading_pub.publish(Float64(data=math.radians(12.0)))
-    twist_pub.publish(twist_message(len(states) * 20_000_000, 0.0))
+    odom_pub.publish(odom_message(len(states) * 20_000_000, 0.0))
     probe.wait_for(lambda: len(commands) > len(expected), 10.0, "the answer after the set-point change")
     assert abs(commands[-1].data) < 2e-3  # on the new set-point: only the small integral term is left
     assert "ignoring a non-finite heading" in probe.processes[0].output()
@@ -95,18 +95,18 @@ def test_timer_follows_sim_time(probe, tmp_path):
     tick, so the count does not depend on how fast the ticks are taken; a timer on the wall clock would not send
     its first command for 10 s.
     """
-    from geometry_msgs.msg import TwistStamped
+    from nav_msgs.msg import Odometry
     from rosgraph_msgs.msg import Clock
     from std_msgs.msg import Float64
 
     commands = probe.subscribe("rudder/command", Float64)
     clock_pub = probe.publisher("/clock", Clock)
     heading_pub = probe.publisher("heading", Float64)
-    twist_pub = probe.publisher("twist", TwistStamped)
+    odom_pub = probe.publisher("odom", Odometry)
     autopilot = probe.start(NodeProcess(AUTOPILOT, tmp_path, probe.domain_id, None,
                                         {"use_sim_time": True, "rate_hz": 0.1}))
     probe.wait_for(lambda: clock_pub.get_subscription_count() and heading_pub.get_subscription_count()
-                   and twist_pub.get_subscription_count() and probe.node.count_publishers("/rudder/command"),
+                   and odom_pub.get_subscription_count() and probe.node.count_publishers("/rudder/command"),
                    30.0, "the autopilot's topics")
 
     def publish_clock(ns: int) -> None:
@@ -116,10 +116,10 @@ def test_timer_follows_sim_time(probe, tmp_path):
 
     publish_clock(0)
     heading_pub.publish(Float64(data=0.05))
-    twist_pub.publish(twist_message(0, 0.0))
-    twist_pub.publish(twist_message(0, math.nan))  # ignored with a warning, taken after the good twist before it
+    odom_pub.publish(odom_message(0, 0.0))
+    odom_pub.publish(odom_message(0, math.nan))  # ignored with a warning, taken after the good odom before it
     probe.wait_for(lambda: "holding the initial heading" in autopilot.output()
-                   and "ignoring a non-finite yaw rate" in autopilot.output(), 10.0, "the first heading and twist")
+                   and "ignoring a non-finite yaw rate" in autopilot.output(), 10.0, "the first heading and odom")
     periods, ticks_per_period = 30, 10
     for tick in range(1, periods * ticks_per_period + 1):
         publish_clock(tick * 1_000_000_000)
@@ -159,17 +159,17 @@ def test_bad_parameters_exit_with_one_line():
 def test_gains_and_setpoint_change_at_runtime(probe, tmp_path):
     """``ros2 param set`` on the gains and the set-point: the next command uses the new values; a bad value or a
     start-up parameter is refused with a reason, and the law goes on with the values it had."""
-    from geometry_msgs.msg import TwistStamped
+    from nav_msgs.msg import Odometry
     from ros_calls import get_parameters, set_parameter, set_parameters
     from std_msgs.msg import Float64
 
     commands = probe.subscribe("rudder/command", Float64)
     heading_pub = probe.publisher("heading", Float64)
-    twist_pub = probe.publisher("twist", TwistStamped)
+    odom_pub = probe.publisher("odom", Odometry)
     setpoint_pub = probe.publisher("heading/setpoint", Float64)
     autopilot = probe.start(NodeProcess(AUTOPILOT, tmp_path, probe.domain_id, None, {
         "respond_to_state": True, "rate_hz": 50.0, "heading_setpoint_deg": 10}))
-    probe.wait_for(lambda: heading_pub.get_subscription_count() and twist_pub.get_subscription_count()
+    probe.wait_for(lambda: heading_pub.get_subscription_count() and odom_pub.get_subscription_count()
                    and setpoint_pub.get_subscription_count() and probe.node.count_publishers("/rudder/command"),
                    30.0, "the autopilot's topics")
     reference = HeadingAutopilot(0.88, 0.85, 0.0, math.radians(10.0))
@@ -180,7 +180,7 @@ def test_gains_and_setpoint_change_at_runtime(probe, tmp_path):
         k = state[0]
         state[0] += 1
         heading_pub.publish(Float64(data=math.radians(heading_deg)))
-        twist_pub.publish(twist_message(k * 20_000_000, yaw_rate))
+        odom_pub.publish(odom_message(k * 20_000_000, yaw_rate))
         probe.wait_for(lambda: len(commands) > k, 10.0, f"the answer to state {k}")
         assert len(commands) == k + 1
         expected = reference.command(math.radians(heading_deg), yaw_rate, 0.02)

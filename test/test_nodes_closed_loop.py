@@ -6,7 +6,8 @@ Each test its own domain id (``reserve_domain_id``).
   time, the simulator paced well within what the machine can do), where the ship without a controller drifts out
   of the band.
 - Lockstep: two runs with the autopilot node give identical trajectories, equal to the offline run of the same
-  scenario with the library autopilot (``build_simulation`` in control mode ``autopilot``, same dt).
+  scenario with the library autopilot (``build_simulation`` in control mode ``autopilot``, same dt, same control
+  rate); and so does a lockstep at the autopilot's default 10 Hz, five steps per exchange, the command held.
 - The example rudder roll-damping controller takes over, with the same simulator parameters, and its lockstep
   trajectory equals an offline run with its control law.
 """
@@ -46,9 +47,11 @@ the probe, and the autopilot must see the clock pass each of its periods to answ
 MAX_REAL_TIME_FACTOR = 5.0
 
 
-def lockstep_parameters(scenario, duration: float) -> dict:
+def lockstep_parameters(scenario, duration: float, control_period_s: float = 0.02) -> dict:
+    """Every topic at every exchange (once per ``control_period_s``), for the probe's trajectory."""
     return {"scenario": str(scenario), "mode": "fast", "lockstep": True, "dt": 0.02, "duration_s": duration,
-            "lockstep_timeout_s": 10.0, "wait_for_subscribers": ["pose"]}
+            "lockstep_timeout_s": 10.0, "wait_for_subscribers": ["pose"], "control_period_s": control_period_s,
+            "viewer_rate_hz": 1.0 / control_period_s}
 
 
 class Trajectory:
@@ -79,11 +82,13 @@ class Trajectory:
         return np.array(rows)
 
 
-def offline_states(scenario_path, duration: float, control=None) -> np.ndarray:
-    """The same scenario in-process, dt 0.02: the library autopilot (control None) or ``control(state)`` [rad]."""
+def offline_states(scenario_path, duration: float, control=None, rate_hz: float = 50.0) -> np.ndarray:
+    """The same scenario in-process, dt 0.02: the library autopilot at ``rate_hz`` (control None) or
+    ``control(state)`` [rad] at every step."""
     scenario = load_scenario(scenario_path)
     mode = "autopilot" if control is None else "external"
-    run = build_simulation(replace(scenario, time_step=0.02, control=replace(scenario.control, mode=mode)))
+    run = build_simulation(replace(scenario, time_step=0.02, control=replace(scenario.control, mode=mode,
+                                                                             rate=rate_hz)))
     sim = run.simulation
     rows = []
     for k in range(int(round(duration / 0.02)) + 1):
@@ -122,6 +127,7 @@ def test_autopilot_holds_the_heading_in_waves(tmp_path):
         probe.wait_for(lambda: probe.node.count_publishers("/rudder/command"), 30.0, "the autopilot")
         simulator = probe.start(NodeProcess(SIMULATOR, tmp_path, domain, None, {
             "scenario": str(RORO), "mode": "rtf", "real_time_factor": real_time_factor, "publish_clock": True,
+            "viewer_rate_hz": 50.0,
             "duration_s": CLOSED_LOOP_DURATION_S, "wait_for_subscribers": ["pose", "/clock"]}))
         end_ns = int(CLOSED_LOOP_DURATION_S * 1e9)
         probe.wait_for(lambda: trajectory.poses and stamp_ns(trajectory.poses[-1].header.stamp) == end_ns,
@@ -143,7 +149,8 @@ def test_autopilot_holds_the_heading_in_waves(tmp_path):
     assert rudder_deg.max() > 1.0 and periods // 2 <= accepted <= periods + 1
 
 
-def run_lockstep(domain_id: int, scenario, duration: float, controller: tuple[str, dict], tmp_path) -> tuple:
+def run_lockstep(domain_id: int, scenario, duration: float, controller: tuple[str, dict], tmp_path,
+                 control_period_s: float = 0.02) -> tuple:
     """Start probe, controller and simulator (lockstep) in one domain; return (probe, trajectory)."""
     probe = Probe(domain_id)
     trajectory = Trajectory(probe)
@@ -151,7 +158,8 @@ def run_lockstep(domain_id: int, scenario, duration: float, controller: tuple[st
     log_dir = tmp_path / f"domain{domain_id}"
     log_dir.mkdir()
     probe.start(NodeProcess(target, log_dir, domain_id, None, params))
-    probe.start(NodeProcess(SIMULATOR, log_dir, domain_id, None, lockstep_parameters(scenario, duration)))
+    probe.start(NodeProcess(SIMULATOR, log_dir, domain_id, None,
+                            lockstep_parameters(scenario, duration, control_period_s)))
     return probe, trajectory
 
 
@@ -196,6 +204,35 @@ def test_lockstep_runs_are_identical_and_equal_the_offline_run(tmp_path):
     assert difference[:, exact].max() <= 1e-12
     assert difference[:, 3:5].max() <= 1e-12  # roll and pitch
     assert np.degrees(np.abs(a[:, 6])).max() > 0.5  # the autopilot had something to do
+
+
+def test_lockstep_at_the_controllers_rate_equals_the_offline_run_with_the_command_held(tmp_path):
+    """One exchange per 0.1 s (the autopilot's default 10 Hz), five RK4 steps of 0.02 s in between: the states
+    at the exchanges equal the offline run whose library autopilot acts every fifth step and holds its command."""
+    duration = 10.0
+    count = int(round(duration / 0.1)) + 1
+    autopilot = (AUTOPILOT, {"respond_to_state": True, "rate_hz": 10.0, "ci_per_s": 0.05})
+    probe, trajectory = run_lockstep(reserve_domain_id(), BARGE, duration, autopilot, tmp_path, control_period_s=0.1)
+    try:
+        states = finish(probe, trajectory, count)
+    finally:
+        probe.close()
+    assert np.all(np.diff(np.round(states[:, 0] * 1e9).astype(np.int64)) == 100_000_000)
+    scenario = load_scenario(BARGE)
+    run = build_simulation(replace(scenario, time_step=0.02, control=replace(scenario.control, mode="autopilot",
+                                                                             rate=10.0, ci=0.05)))
+    rows = []
+    for k in range(int(round(duration / 0.02)) + 1):
+        s = run.simulation.state
+        if k % 5 == 0:
+            rows.append([run.simulation.t, *s[:5], wrap_heading(float(s[5])), *s[6:]])
+        if k < int(round(duration / 0.02)):
+            run.simulation.step()
+    offline = np.array(rows)
+    assert np.abs(states - offline)[:, [1, 2, 3, 6, 7, 8, 9, 10, 11, 12]].max() <= 1e-12
+    assert np.abs(states - offline)[:, 4:6].max() <= 1e-12  # roll and pitch, via the quaternion
+    every_step = offline_states(BARGE, duration)[::5]  # the autopilot at every step steers differently
+    assert np.abs(every_step - offline)[:, 6].max() > 1e-6
 
 
 def load_example():

@@ -28,6 +28,9 @@ pytest.importorskip("rclpy")
 
 SIMULATOR = "ship_sim_ros.nodes.simulator"
 BARGE = DATA / "nodes_barge_5dof.yaml"
+EVERY_STATE = {"viewer_rate_hz": 50.0, "diagnostics_rate_hz": 50.0}
+"""Every topic group at every state of dt 0.02 s (each group's default rate is lower), for the tests that follow
+each state on pose, rudder/angle or the wrenches."""
 
 
 @pytest.fixture
@@ -81,6 +84,7 @@ def test_state_topics_in_a_namespace(probe_factory, tmp_path):
     wrenches = {n: probe.subscribe(f"{ns}/wrench/{n}", WrenchStamped) for n in force_names}
     probe.start(NodeProcess(SIMULATOR, tmp_path, domain, ns, {"scenario": str(BARGE), "mode": "fast",
                                                             "duration_s": 3.0, "publish_rate_hz": 25.0,
+                                                            "viewer_rate_hz": 25.0, "diagnostics_rate_hz": 25.0,
                                                             "publish_clock": True,
                                                             "wait_for_subscribers": ["pose", "wrench/rudder"]}))
     last_step_ns = 3_000_000_000 - 20_000_000
@@ -226,7 +230,8 @@ def test_a_diverging_simulation_stops_with_one_line_and_publishes_no_nan(probe_f
     script = tmp_path / "diverging_simulator.py"
     script.write_text(DIVERGING_SIMULATOR)
     sim = NodeProcess(str(script), tmp_path, domain, None, {"scenario": str(BARGE), "mode": "fast",
-                                                          "wait_for_subscribers": ["pose"]}, name="simulator")
+                                                          "wait_for_subscribers": ["pose"], **EVERY_STATE},
+                      name="simulator")
     probe.wait_for(lambda: sim.process.poll() is not None, 60.0, "the simulator to stop")
     assert sim.process.returncode == 1
     errors = [line for line in sim.output().splitlines() if line.startswith("simulator: error:")]
@@ -245,6 +250,9 @@ BAD_SIMULATOR_PARAMETERS = [
     ({"command_timeout_policy": "drift"}, "command_timeout_policy"),
     ({"lockstep": True, "control_period_s": 0.03}, "control_period_s"),
     ({"publish_rate_hz": 0.0}, "publish_rate_hz"),
+    ({"publish_rate_hz": 30.0}, "publish_rate_hz"),  # 1/30 s is no whole number of steps of 0.02 s
+    ({"viewer_rate_hz": 20.0}, "viewer_rate_hz"),
+    ({"diagnostics_rate_hz": -5.0}, "diagnostics_rate_hz"),
     ({"real_time_factor": "fast"}, "real_time_factor"),
     ({"scenario": str(DATA / "nodes_bad_scenario.yaml")}, "speed"),
 ]
@@ -308,6 +316,7 @@ def test_pace_parameters_change_at_runtime(probe_factory, tmp_path):
     arrivals = _pose_arrivals(probe)
     sim = probe.start(NodeProcess(SIMULATOR, tmp_path, domain, None, {
         "scenario": str(BARGE), "mode": "rtf", "real_time_factor": 3.0, "publish_rate_hz": 25.0,
+        "viewer_rate_hz": 25.0,
         "wait_for_subscribers": ["pose"]}))
     probe.wait_for(lambda: arrivals, 60.0, "the first pose")
     assert _pace(probe, arrivals, "poses at 3x") == pytest.approx(3.0, rel=0.2)
@@ -354,7 +363,7 @@ def test_pause_resume_and_reset_services(probe_factory, tmp_path):
     clocks = probe.subscribe("/clock", Clock)
     probe.start(NodeProcess(SIMULATOR, tmp_path, domain, None, {
         "scenario": str(BARGE), "mode": "rtf", "real_time_factor": 2.0, "publish_clock": True,
-        "wait_for_subscribers": ["pose"]}))
+        "wait_for_subscribers": ["pose"], **EVERY_STATE}))
 
     def stamps() -> list[int]:
         return [stamp_ns(p.header.stamp) for p in poses]
@@ -430,7 +439,7 @@ def test_pause_and_reset_in_lockstep(probe_factory, tmp_path):
 
     probe.node.create_subscription(PoseStamped, "pose", answer, 100)
     sim = probe.start(NodeProcess(SIMULATOR, tmp_path, domain, None, {
-        "scenario": str(BARGE), "mode": "fast", "lockstep": True, "lockstep_timeout_s": 1.0}))
+        "scenario": str(BARGE), "mode": "fast", "lockstep": True, "lockstep_timeout_s": 1.0, **EVERY_STATE}))
 
     def stamps() -> list[int]:
         return [stamp_ns(p.header.stamp) for p in poses]
@@ -471,7 +480,8 @@ def test_a_named_subscriber_is_waited_for_whoever_else_subscribes_first(tmp_path
     viewer = probe_factory(domain, ns)
     seen_by_viewer = viewer.subscribe(f"{ns}/pose", PoseStamped)
     simulator = viewer.start(NodeProcess(SIMULATOR, tmp_path, domain, ns, {
-        "scenario": str(BARGE), "mode": "fast", "duration_s": 0.2, "wait_for_subscribers": ["pose@late_recorder"]}))
+        "scenario": str(BARGE), "mode": "fast", "duration_s": 0.2, "wait_for_subscribers": ["pose@late_recorder"],
+        **EVERY_STATE}))
     waiting = f"waiting for {ns}/late_recorder on {ns}/pose"
     viewer.wait_for(lambda: waiting in simulator.output() or "reached duration_s" in simulator.output(), 60.0,
                     "the simulator to say that it waits for late_recorder (or to finish without it)")

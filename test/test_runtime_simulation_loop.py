@@ -10,6 +10,7 @@ import pytest
 
 from ship_sim_ros.runtime.command_timeout import RudderCommand
 from ship_sim_ros.runtime.pacing import Schedule, ServiceSlot
+from ship_sim_ros.runtime.publication import ALL_GROUPS, CONTROL, DIAGNOSTICS, VIEWER, PublicationSchedule
 from ship_sim_ros.runtime.simulation_loop import SimulationLoop, stamp_nanoseconds
 
 DT = 0.02
@@ -41,11 +42,16 @@ class Port:
         self.answer = answer
         self.loop: SimulationLoop | None = None
         self.published: list[tuple[float, np.ndarray]] = []
+        self.groups: list[frozenset[str]] = []
+        self.clocks: list[float] = []
         self.pending: list[tuple[float, int]] = []
         self.warnings: list[str] = []
 
-    def publish_state(self) -> None:
+    def publish_state(self, groups: frozenset[str] = ALL_GROUPS) -> None:
         sim = self.loop.sim
+        self.groups.append(groups)
+        if CONTROL not in groups:
+            return
         self.published.append((sim.t, self.loop.check_state().copy()))
         if self.answer is not None:
             self.pending.append((self.answer(sim.state), stamp_nanoseconds(sim.t)))
@@ -63,7 +69,7 @@ class Port:
         pass
 
     def publish_clock(self) -> None:
-        pass
+        self.clocks.append(self.loop.sim.t)
 
     def stop_requested(self) -> bool:
         return self.loop.finished()
@@ -76,11 +82,13 @@ class Port:
 
 
 def make_loop(port: Port, *, lockstep_timeout_s: float | None, steps_per_period: int = 1, duration: float = 0.2,
-              policy: str = "hold", command_timeout_s: float = 1.0, initial: float = 0.3) -> SimulationLoop:
+              policy: str = "hold", command_timeout_s: float = 1.0, initial: float = 0.3,
+              publication: PublicationSchedule | None = None) -> SimulationLoop:
     rudder = Rudder(initial)
     loop = SimulationLoop(Drift(rudder), rudder, port, schedule=Schedule(math.inf, 0.0, 0.0),
                           command=RudderCommand(initial, command_timeout_s, policy),
-                          lockstep_timeout_s=lockstep_timeout_s, steps_per_period=steps_per_period, duration=duration)
+                          lockstep_timeout_s=lockstep_timeout_s, steps_per_period=steps_per_period,
+                          publication=publication, duration=duration)
     port.loop = loop
     return loop
 
@@ -106,6 +114,37 @@ def test_lockstep_steps_each_period_with_the_command_for_its_state():
         assert t == t_offline and np.array_equal(state, state_offline)
     assert loop.lockstep.timeouts == 0 and loop.lockstep.dropped == 0 and loop.command.accepted == 5
     assert "lockstep timeouts 0, commands dropped 0" in loop.summary()
+
+
+def test_each_topic_group_goes_out_at_its_own_steps_and_the_exchange_once_per_period():
+    """Lockstep, a period of 4 steps: the controller's group (and its command) once per period, the viewer group
+    every 2 steps (within the period too), diagnostics every 8; each publication with the clock at its time; the
+    trajectory is still the offline one with the command held for the period."""
+    port = Port(law)
+    loop = make_loop(port, lockstep_timeout_s=1.0, steps_per_period=4, duration=0.32,
+                     publication=PublicationSchedule({VIEWER: 2, DIAGNOSTICS: 8}))
+    loop.run()
+    indices = [round(t / DT) for t in port.clocks]
+    assert indices == list(range(0, 17, 2))  # a clock at each publication, none between them
+    assert [sorted(g) for g in port.groups] == [sorted(ALL_GROUPS)] + [
+        sorted({VIEWER} | ({CONTROL} if n % 4 == 0 else set()) | ({DIAGNOSTICS} if n % 8 == 0 else set()))
+        for n in range(2, 17, 2)]
+    offline = Drift(Rudder(0.0))
+    for _ in range(4):
+        offline.rudder.command = law(offline.state)
+        for _ in range(4):
+            offline.step()
+    assert np.array_equal(port.published[-1][1], offline.state) and loop.command.accepted == 4
+
+
+def test_unlocked_each_group_at_its_steps_and_the_clock_after_every_step():
+    port = Port()
+    loop = make_loop(port, lockstep_timeout_s=None, duration=0.2,
+                     publication=PublicationSchedule({CONTROL: 1, VIEWER: 2, DIAGNOSTICS: 5}))
+    loop.run()
+    assert len(port.clocks) == 11
+    counts = {g: sum(g in groups for groups in port.groups) for g in (CONTROL, VIEWER, DIAGNOSTICS)}
+    assert counts == {CONTROL: 11, VIEWER: 6, DIAGNOSTICS: 3}
 
 
 def test_a_lockstep_timeout_applies_the_policy_to_the_period():

@@ -43,6 +43,8 @@ def _load(tmp_path: Path, data: dict):
     (lambda d: d.update(duration_s=1e9), "duration_s"),
     (lambda d: d.update(water_depth_m=3.0), "water_depth_m"),  # less than the 5.5 m draught
     (lambda d: d["initial"].update(heave_m=50.0), "initial.heave_m"),
+    (lambda d: d["control"].update(rate_hz=1000.0), "control.rate_hz"),  # faster than any autopilot
+    (lambda d: d["control"].update(rate_hz=30.0), "control.rate_hz"),  # 1/30 s is no whole number of 0.05 s steps
 ])
 def test_implausible_scenario_values_are_one_line_errors(tmp_path, edit, key):
     data = _scenario()
@@ -104,3 +106,21 @@ def test_the_sea_gives_the_frequency_and_direction_that_stand_for_it(tmp_path):
     calm = _scenario()
     calm["sea"] = {"type": "calm"}
     assert _load(tmp_path, calm).sea.representative_frequency is None
+
+
+def test_the_offline_autopilot_holds_its_command_between_control_instants(tmp_path):
+    """control.rate_hz 4 at a step of 0.05 s: the rudder command changes only at t = 0, 0.25, 0.5, ... s (every
+    fifth step), as a controller node's command does in the simulator's lockstep; the default is 10 Hz."""
+    from ship_sim_ros.simulation import build_simulation
+
+    data = _scenario()
+    assert _load(tmp_path, data).control.steps_per_command(0.05) == 2  # the default 10 Hz
+    data["control"]["rate_hz"] = 4.0
+    run = build_simulation(_load(tmp_path, data))
+    commands = []
+    for _ in range(40):
+        run.simulation.step()
+        commands.append(run.model.rudder.command)
+    changes = [k for k in range(1, 40) if commands[k] != commands[k - 1]]
+    assert changes and all(k % 5 == 0 for k in changes)
+    assert len(changes) >= 5  # the autopilot did act at its instants

@@ -24,6 +24,7 @@ Layout::
       c2_s: 0.85
       ci_per_s: 0.0
       rudder_deg: 10.0                 # fixed_rudder: positive turns to starboard
+      rate_hz: 10.0                    # autopilot: commands per second, the rudder held in between
     duration_s: 300
     time_step_s: 0.05
 
@@ -69,6 +70,13 @@ key                            range, and why
 ``control.ci_per_s``           0..1 per s: the integral gain corrects a slow bias, over tens of seconds
 ``control.rudder_deg``         within ± the ship's ``max_angle_deg`` (±90 without a manoeuvring block): the
                                steering gear could not hold more
+``control.rate_hz``            0.1..100 Hz (:data:`CONTROL_RATE_RANGE_HZ`), a period 1/rate of a whole number of
+                               time steps (the rudder command is held between control instants); default: the
+                               whole number of steps nearest to :data:`DEFAULT_CONTROL_PERIOD_S` (10 Hz). A
+                               sampled controller needs ω_c h ≈ 0.15..0.5 for its crossover frequency ω_c (Åström
+                               & Wittenmark, *Computer-Controlled Systems*, 3rd ed. 1997, §7.2): a heading loop
+                               crosses over below 0.5 rad/s (the ship's time constant L/U is seconds to a minute),
+                               so 10 Hz is ample, and 0.1 Hz would be too slow for any ship
 ``duration_s``                 0 < t <= 1e6 s (:data:`MAX_DURATION_S`, 11.6 days of ship time)
 ``time_step_s``                1e-4..1 s (:data:`TIME_STEP_RANGE_S`), no longer than ``duration_s``, and at least
                                :data:`STEPS_PER_WAVE_PERIOD` steps per wave period (the peak period in an
@@ -83,6 +91,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..physics.common.constants import GRAVITY
+from ..physics.control.autopilot import control_steps
 from ..physics.dynamics.assembly import MODELS, ModelOptions
 from ..physics.sea.spectra import SPECTRA
 from ..physics.sea.waves import wavenumber
@@ -109,6 +118,10 @@ MAX_DERIVATIVE_GAIN_S = 100.0
 """The largest autopilot derivative gain c2 [s]."""
 MAX_INTEGRAL_GAIN_PER_S = 1.0
 """The largest autopilot integral gain ci [1/s]."""
+CONTROL_RATE_RANGE_HZ = (0.1, 100.0)
+"""The slowest and the fastest autopilot rate [Hz]."""
+DEFAULT_CONTROL_PERIOD_S = 0.1
+"""The autopilot's period without ``control.rate_hz`` [s]: 10 Hz, the autopilot node's default rate."""
 MAX_DURATION_S = 1.0e6
 """The longest run [s], 11.6 days of ship time."""
 TIME_STEP_RANGE_S = (1.0e-4, 1.0)
@@ -166,6 +179,14 @@ class ControlSpec:
     c2: float = 0.85
     ci: float = 0.0
     rudder: float = 0.0
+    rate: float | None = None
+    """The autopilot's rate [Hz]; None: :data:`DEFAULT_CONTROL_PERIOD_S` rounded to a whole number of steps."""
+
+    def steps_per_command(self, time_step: float) -> int | None:
+        """The time steps of ``time_step`` [s] in one control period; None when ``rate`` does not give a whole number."""
+        if self.rate is None:
+            return max(1, round(DEFAULT_CONTROL_PERIOD_S / time_step))
+        return control_steps(1.0 / self.rate, time_step)
 
 
 @dataclass(frozen=True)
@@ -298,6 +319,10 @@ def load_scenario(path: str | Path) -> Scenario:
         root.check(time_step <= sea.period / STEPS_PER_WAVE_PERIOD, "time_step_s",
                    f"at least {STEPS_PER_WAVE_PERIOD} steps per wave period ({sea.period:.4g} s), a step <= "
                    f"{sea.period / STEPS_PER_WAVE_PERIOD:.4g} s", time_step)
+    if control.steps_per_command(time_step) is None:
+        nearest = 1.0 / (max(1, round(1.0 / (control.rate * time_step))) * time_step)
+        raise ConfigError(path, "control.rate_hz", f"a rate whose period is a whole number of time steps of "
+                          f"{time_step:g} s (such as {nearest:.6g} Hz)", control.rate)
     return Scenario(path, ship, model, speed, heading, sea, duration, time_step, depth, initial, options, control)
 
 
@@ -309,6 +334,8 @@ def _read_control(node: ConfigNode, max_rudder_deg: float) -> ControlSpec:
                        c2=node.number("c2_s", 0.85, minimum=0.0, maximum=MAX_DERIVATIVE_GAIN_S),
                        ci=node.number("ci_per_s", 0.0, minimum=0.0, maximum=MAX_INTEGRAL_GAIN_PER_S),
                        rudder=math.radians(node.number("rudder_deg", 0.0, minimum=-max_rudder_deg,
-                                                       maximum=max_rudder_deg)))
+                                                       maximum=max_rudder_deg)),
+                       rate=node.number("rate_hz", None, minimum=CONTROL_RATE_RANGE_HZ[0],
+                                        maximum=CONTROL_RATE_RANGE_HZ[1]) if node.has("rate_hz") else None)
     node.finish()
     return spec

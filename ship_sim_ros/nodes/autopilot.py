@@ -7,14 +7,15 @@ Usage (defaults in config/autopilot.yaml)::
 
 The control law is :class:`ship_sim_ros.physics.control.autopilot.HeadingAutopilot` (δ = c1 e + c2 r + c_i ∫e, e the
 wrapped heading error, positive δ = starboard turn), fed with ``heading`` (std_msgs/Float64, ENU yaw) and the
-yaw rate ``twist.twist.angular.z`` (geometry_msgs/TwistStamped, body frame). It publishes ``rudder/command``
-(std_msgs/Float64, rad):
+yaw rate ``twist.twist.angular.z`` of ``odom`` (nav_msgs/Odometry, body frame): the simulator's controller topics,
+which it sends at every lockstep exchange. It publishes ``rudder/command`` (std_msgs/Float64, rad):
 
 - every ``1/rate_hz`` on the node's clock (sim time with ``use_sim_time``: the timer follows ``/clock``), from
   the latest heading and yaw rate, with ``dt = 1/rate_hz``; or
-- with ``respond_to_state: true``, once for each published state: when a new ``twist`` and a ``heading``
-  received after the previous answer have both arrived. ``dt`` is then the difference of the twist stamps (the
-  first answer uses ``1/rate_hz``). This is what the simulator's lockstep expects: one answer per state.
+- with ``respond_to_state: true``, once for each published state: when a new ``odom`` and a ``heading``
+  received after the previous answer have both arrived. ``dt`` is then the difference of the odom stamps (the
+  first answer uses ``1/rate_hz``). This is what the simulator's lockstep expects: one answer per state, the
+  command held until the next (set ``rate_hz`` to the rate of the exchanges, ``1/control_period_s``).
 
 The set-point is ``heading_setpoint_deg`` when given, else the first heading received (hold the course), and any
 ``heading/setpoint`` message (std_msgs/Float64, rad) replaces it. Non-finite inputs are ignored with a warning.
@@ -56,7 +57,7 @@ state topics are taken directly from their subscriptions (:class:`SubscriptionWa
 PARAMETERS: tuple[Param, ...] = (
     Param("rate_hz", "float", 10.0, "command rate on the node's clock; 1/rate_hz is the controller's dt [Hz]",
           exclusive_minimum=0.0, maximum=1000.0),
-    Param("respond_to_state", "bool", False, "answer each published state (heading + twist) once, no timer"),
+    Param("respond_to_state", "bool", False, "answer each published state (heading + odom) once, no timer"),
     Param("c1", "float", 0.88, "heading gain [rad rudder / rad error] (thesis Appendix B, test 2)", minimum=0.0,
           maximum=100.0, dynamic=True),
     Param("c2_s", "float", 0.85, "yaw-rate gain [s]", minimum=0.0, maximum=1000.0, dynamic=True),
@@ -84,7 +85,7 @@ class AutopilotNode:
     """Subscriptions, the timer or the state answers, and the library autopilot behind them."""
 
     def __init__(self, node: Any, values: dict[str, Any], setpoint: float | None) -> None:
-        from geometry_msgs.msg import TwistStamped
+        from nav_msgs.msg import Odometry
         from rclpy.qos import QoSProfile, ReliabilityPolicy
         from std_msgs.msg import Float64
 
@@ -102,7 +103,7 @@ class AutopilotNode:
         self.heading: float | None = None
         self.heading_fresh = False
         self.yaw_rate: float | None = None
-        self.twist_stamp_ns: int | None = None
+        self.state_stamp_ns: int | None = None
         self.answered_stamp_ns: int | None = None
         self.commands_sent = 0
         self.msg_float = Float64
@@ -110,7 +111,7 @@ class AutopilotNode:
         # Subscriptions before the publisher: a lockstep simulator that sees our command publisher can rely on
         # them being announced already.
         self.subscriptions = (node.create_subscription(Float64, "heading", self._on_heading, qos),
-                              node.create_subscription(TwistStamped, "twist", self._on_twist, qos),
+                              node.create_subscription(Odometry, "odom", self._on_odom, qos),
                               node.create_subscription(Float64, "heading/setpoint", self._on_setpoint, qos))
         self.pub_command = node.create_publisher(Float64, "rudder/command", qos)
         self.timer = None if self.respond_to_state else node.create_timer(self.period, self._on_timer)
@@ -171,31 +172,31 @@ class AutopilotNode:
         self.heading_fresh = True
         self._answer_if_ready()
 
-    def _on_twist(self, msg: Any) -> None:
-        value = float(msg.twist.angular.z)
+    def _on_odom(self, msg: Any) -> None:
+        value = float(msg.twist.twist.angular.z)
         if not math.isfinite(value):
             self.log.warning(f"ignoring a non-finite yaw rate ({value})", throttle_duration_sec=2.0)
             return
         self.yaw_rate = value
-        self.twist_stamp_ns = _stamp_ns(msg.header.stamp)
+        self.state_stamp_ns = _stamp_ns(msg.header.stamp)
         self._answer_if_ready()
 
     def _answer_if_ready(self) -> None:
-        if not self.respond_to_state or not self.heading_fresh or self.twist_stamp_ns is None:
+        if not self.respond_to_state or not self.heading_fresh or self.state_stamp_ns is None:
             return
-        if self.twist_stamp_ns == self.answered_stamp_ns:
+        if self.state_stamp_ns == self.answered_stamp_ns:
             return
-        if self.answered_stamp_ns is None or self.twist_stamp_ns <= self.answered_stamp_ns:
+        if self.answered_stamp_ns is None or self.state_stamp_ns <= self.answered_stamp_ns:
             dt = self.period
         else:
-            dt = (self.twist_stamp_ns - self.answered_stamp_ns) / 1e9
-        self.answered_stamp_ns = self.twist_stamp_ns
+            dt = (self.state_stamp_ns - self.answered_stamp_ns) / 1e9
+        self.answered_stamp_ns = self.state_stamp_ns
         self.heading_fresh = False
         self._send(dt)
 
     def _on_timer(self) -> None:
         if self.heading is None or self.yaw_rate is None:
-            self.log.info("waiting for heading and twist", throttle_duration_sec=5.0)
+            self.log.info("waiting for heading and odom", throttle_duration_sec=5.0)
             return
         self._send(self.period)
 

@@ -10,23 +10,38 @@ It builds the scenario's simulation (:func:`ship_sim_ros.simulation.build_simula
 steps, paced in ``realtime``, at ``real_time_factor`` (``rtf``) or as fast as possible (``fast``). Every message
 is stamped with sim time (0 at the start). Topics are relative, so a namespace applies; ``/clock`` is absolute.
 
-Published, every ``1/publish_rate_hz`` of sim time (a whole number of steps; in lockstep once per control period):
+Published in three groups, each at its own rate in sim time (a whole number of steps of ``dt``, else the node
+stops with a one-line error; :mod:`ship_sim_ros.runtime.publication`):
 
-- ``pose`` (geometry_msgs/PoseStamped): G in the world frame (``world_frame_id``, ENU), attitude ZYX;
-- ``twist`` (geometry_msgs/TwistStamped): body-frame velocities at G (``body_frame_id``, FLU);
-- ``odom`` (nav_msgs/Odometry): the two above, twist in the child (body) frame;
-- ``heading`` (std_msgs/Float64): ENU yaw ψ [rad], in [−π, π);
+- what a controller reads, every ``1/publish_rate_hz`` (in lockstep at every exchange, once per
+  ``control_period_s``):
+
+  - ``odom`` (nav_msgs/Odometry): G in the world frame (``world_frame_id``, ENU), attitude ZYX, and the
+    body-frame velocities at G in the child frame (``body_frame_id``, FLU);
+  - ``heading`` (std_msgs/Float64): ENU yaw ψ [rad], in [−π, π);
+
+- for a viewer, every ``1/viewer_rate_hz`` (the recorder composes ``/tf`` from ``pose``):
+
+  - ``pose`` (geometry_msgs/PoseStamped) and ``twist`` (geometry_msgs/TwistStamped): odom's two halves;
 - ``wave/elevation`` (std_msgs/Float64): the incident wave elevation at G's horizontal position [m];
 - ``wave/relative_direction`` (std_msgs/Float64): μ = β − ψ in [0, 2π) of the (mean) wave direction β
   (docs/conventions.md: 0 following, π head seas) [rad]; not in calm water;
 - ``wave/encounter_period`` (std_msgs/Float64): 2π/|ω_e|, ω_e = ω − k (V·e_β) with the ship's velocity over
   ground V and the wave (peak) frequency ω [s]; not in calm water, nor while |ω_e| ≈ 0;
-- ``rudder/angle`` (std_msgs/Float64): the actual rudder angle [rad] (positive = starboard turn), 5dof/6dof;
-- ``wrench/<force model>`` (geometry_msgs/WrenchStamped, frame ``body_frame_id``): each force model's load about
-  G at the start of the last step, stamped with that time (as the columns of ``ship-sim run``'s CSV);
-- ``sim/real_time_factor`` and ``sim/step_cost_s`` (std_msgs/Float64): sim seconds per wall second over the last
-  second, and the mean wall time of one RK4 step since the last publication [s];
-- ``/clock`` (rosgraph_msgs/Clock) after every step, when ``publish_clock`` is true.
+  - ``rudder/angle`` (std_msgs/Float64): the actual rudder angle [rad] (positive = starboard turn), 5dof/6dof;
+
+- diagnostics, every ``1/diagnostics_rate_hz``:
+
+  - ``wrench/<force model>`` (geometry_msgs/WrenchStamped, frame ``body_frame_id``): each force model's load
+    about G at the start of the last step, stamped with that time (as the columns of ``ship-sim run``'s CSV);
+  - ``sim/real_time_factor`` and ``sim/step_cost_s`` (std_msgs/Float64): sim seconds per wall second over the
+    last second, and the mean wall time of one RK4 step since the last publication [s];
+
+- ``/clock`` (rosgraph_msgs/Clock), when ``publish_clock`` is true: after every step; in lockstep with each
+  publication (every exchange, and the groups due within a control period), so that a log's messages without a
+  header are timed by the clock of their state.
+
+At exit the node logs how many messages it sent on each topic (``published per topic: ...``).
 
 Subscribed: ``rudder/command`` (std_msgs/Float64, rad) and ``rudder/command_stamped`` (geometry_msgs/
 Vector3Stamped, ``vector.x`` in rad, stamp = the state it answers). NaN and inf are rejected with a throttled
@@ -69,6 +84,7 @@ from ..physics.sea.waves import encounter_frequency_from_velocity, wavenumber
 from ..runtime.command_timeout import TIMEOUT_POLICIES, RudderCommand
 from ..runtime.lockstep import control_steps
 from ..runtime.pacing import MODES, Schedule, pace_factor
+from ..runtime.publication import CONTROL, DIAGNOSTICS, VIEWER, PublicationSchedule, steps_of_rate
 from ..runtime.simulation_loop import SimulationLoop, stamp_nanoseconds
 from .live_view import LIVE_VIEW_PARAMETERS, LiveView
 from .node_support import (
@@ -101,7 +117,12 @@ PARAMETERS: tuple[Param, ...] = (
           "folder, or under config/)"),
     Param("dt", "float", 0.02, "RK4 time step; replaces the scenario's time_step_s [s]", exclusive_minimum=0.0,
           maximum=MAX_DT_S),
-    Param("publish_rate_hz", "float", 50.0, "state publication rate in sim time [Hz]", exclusive_minimum=0.0),
+    Param("publish_rate_hz", "float", 50.0, "rate of what a controller reads (odom, heading) in sim time; lockstep: "
+          "every control period instead [Hz]", exclusive_minimum=0.0),
+    Param("viewer_rate_hz", "float", 10.0, "rate of pose, twist, rudder/angle and the wave topics in sim time [Hz]",
+          exclusive_minimum=0.0),
+    Param("diagnostics_rate_hz", "float", 5.0, "rate of the wrenches, sim/real_time_factor and sim/step_cost_s in "
+          "sim time [Hz]", exclusive_minimum=0.0),
     Param("mode", "str", "realtime", "pacing: realtime, fast (as fast as possible) or rtf (real_time_factor)",
           choices=MODES, dynamic=True),
     Param("real_time_factor", "float", 1.0, "sim seconds per wall second in mode rtf", exclusive_minimum=0.0,
@@ -109,7 +130,7 @@ PARAMETERS: tuple[Param, ...] = (
     Param("lockstep", "bool", False, "advance only when the command for the published state has arrived"),
     Param("lockstep_timeout_s", "float", 1.0, "lockstep: wall time to wait for a command; 0 = forever [s]",
           minimum=0.0),
-    Param("control_period_s", "float", 0.0, "lockstep: sim time between published states, a multiple of dt; "
+    Param("control_period_s", "float", 0.0, "lockstep: sim time between state-command exchanges, a multiple of dt; "
           "0 = dt [s]", minimum=0.0),
     Param("command_timeout_s", "float", 1.0, "sim time without a command before command_timeout_policy applies; "
           "0 = never [s]", minimum=0.0),
@@ -140,6 +161,8 @@ class SimulatorNode:
 
         self.node, self.values, self.run, self.log = node, values, run, node.get_logger()
         self.signals: Any = None
+        self.sent: dict[Any, int] = {}
+        """Messages sent per publisher."""
         self.executor: Any = None
         sim, rudder = run.simulation, run.model.rudder
         dt = sim.dt
@@ -152,17 +175,20 @@ class SimulatorNode:
                 raise ParameterError(f"parameter 'control_period_s': expected a whole multiple of dt ({dt:g} s), "
                                      f"got {period!r}")
             steps_per_period = steps
-        publish_period = 1.0 / values["publish_rate_hz"]
-        publish_every = max(1, round(publish_period / dt))
-        if not self.lockstep_enabled and abs(publish_every * dt - publish_period) > 1e-9 * publish_period:
-            self.log.warning(f"publish_rate_hz {values['publish_rate_hz']:g} is not a whole number of steps of "
-                             f"{dt:g} s: publishing every {publish_every} steps ({1.0 / (publish_every * dt):g} Hz)")
+        every = {}
+        for group, name in ((CONTROL, "publish_rate_hz"), (VIEWER, "viewer_rate_hz"),
+                            (DIAGNOSTICS, "diagnostics_rate_hz")):
+            steps = steps_of_rate(values[name], dt)
+            if steps is None:
+                raise ParameterError(f"parameter '{name}': expected a rate whose period is a whole number of steps "
+                                     f"of dt ({dt:g} s), got {values[name]!r}")
+            every[group] = steps
         schedule = Schedule(pace_factor(values["mode"], values["real_time_factor"]), time.monotonic(), 0.0)
         command = RudderCommand(rudder.command if rudder is not None else 0.0, values["command_timeout_s"],
                                 values["command_timeout_policy"])
         self.loop = SimulationLoop(sim, rudder, self, schedule=schedule, command=command,
                                    lockstep_timeout_s=values["lockstep_timeout_s"] if self.lockstep_enabled else None,
-                                   steps_per_period=steps_per_period, publish_every=publish_every,
+                                   steps_per_period=steps_per_period, publication=PublicationSchedule(every),
                                    duration=values["duration_s"])
 
         qos = QoSProfile(depth=STATE_QOS_DEPTH, reliability=ReliabilityPolicy.RELIABLE)
@@ -283,24 +309,36 @@ class SimulatorNode:
         else:
             self.log.warning(text)
 
-    def _float(self, publisher: Any, value: float) -> None:
+    def _send(self, publisher: Any, msg: Any) -> None:
+        """``msg`` on ``publisher`` when someone listens (matched now), counted per topic."""
         if publisher.get_subscription_count():
-            msg = self._float_msg
-            msg.data = float(value)
             publisher.publish(msg)
+            self.sent[publisher] = self.sent.get(publisher, 0) + 1
+
+    def _float(self, publisher: Any, value: float) -> None:
+        msg = self._float_msg
+        msg.data = float(value)
+        self._send(publisher, msg)
 
     def publish_clock(self) -> None:
         """/clock at the current sim time (when enabled and someone listens)."""
-        if self.pub_clock is not None and self.pub_clock.get_subscription_count():
+        if self.pub_clock is not None:
             msg = self._clock_msg
             msg.clock.sec, msg.clock.nanosec = divmod(stamp_nanoseconds(self.loop.sim.t), 1_000_000_000)
-            self.pub_clock.publish(msg)
+            self._send(self.pub_clock, msg)
 
-    def publish_state(self) -> None:
-        """Every state topic at the current sim time; the node stops (SimulationDiverged) rather than send NaN.
+    def published_per_topic(self) -> str:
+        """How many messages went out on each topic, for the log at exit."""
+        counts = sorted((p.topic_name, n) for p, n in self.sent.items())
+        return "published per topic: " + (", ".join(f"{topic} {n}" for topic, n in counts) or "none")
+
+    def publish_state(self, groups: frozenset[str]) -> None:
+        """The topics of ``groups`` at the current sim time; the node stops (SimulationDiverged) rather than send
+        NaN.
 
         A topic without a subscriber (matched now) is not built nor sent: nobody would get it (the state topics
-        are volatile), and a run in lockstep or ``fast`` mode spends much of its time publishing."""
+        are volatile), and a run in lockstep or ``fast`` mode spends much of its time publishing. The controller's
+        topics go first: in lockstep it can answer while the rest goes out."""
         sim = self.loop.sim
         s = self.loop.check_state()
         sec, nanosec = divmod(stamp_nanoseconds(sim.t), 1_000_000_000)
@@ -313,29 +351,22 @@ class SimulatorNode:
         o.x, o.y, o.z, o.w = quaternion_from_euler(roll, pitch, yaw)
         lin, ang = twist.twist.linear, twist.twist.angular
         lin.x, lin.y, lin.z, ang.x, ang.y, ang.z = (float(v) for v in s[6:])
-        # Lockstep: the controller's inputs (twist, heading) first, it can answer while the rest goes out; paced or
-        # fast: pose first, the topic a viewer follows.
-        if self.lockstep_enabled:
-            if self.pub_twist.get_subscription_count():
-                self.pub_twist.publish(twist)
+        if CONTROL in groups:
             self._float(self.pub_heading, wrap_heading(yaw))
-        if self.pub_pose.get_subscription_count():
-            self.pub_pose.publish(pose)
-        if not self.lockstep_enabled:
-            if self.pub_twist.get_subscription_count():
-                self.pub_twist.publish(twist)
-            self._float(self.pub_heading, wrap_heading(yaw))
-        if self.pub_odom.get_subscription_count():
-            self.pub_odom.publish(odom)
-        self._publish_waves(s, x, y, yaw)
-        if self.pub_rudder is not None:
-            self._float(self.pub_rudder, self.loop.rudder.angle)
-        self._publish_wrenches()
-        real_time_factor, step_cost = self.loop.performance()
-        if real_time_factor is not None:
-            self._float(self.pub_rtf, real_time_factor)
-        if step_cost is not None:
-            self._float(self.pub_step_cost, step_cost)
+            self._send(self.pub_odom, odom)
+        if VIEWER in groups:
+            self._send(self.pub_pose, pose)
+            self._send(self.pub_twist, twist)
+            self._publish_waves(s, x, y, yaw)
+            if self.pub_rudder is not None:
+                self._float(self.pub_rudder, self.loop.rudder.angle)
+        if DIAGNOSTICS in groups:
+            self._publish_wrenches()
+            real_time_factor, step_cost = self.loop.performance()
+            if real_time_factor is not None:
+                self._float(self.pub_rtf, real_time_factor)
+            if step_cost is not None:
+                self._float(self.pub_step_cost, step_cost)
         self.live_view.publish(sim)
 
     def _publish_waves(self, s: np.ndarray, x: float, y: float, yaw: float) -> None:
@@ -368,7 +399,7 @@ class SimulatorNode:
                 continue
             f, m = msg.wrench.force, msg.wrench.torque
             f.x, f.y, f.z, m.x, m.y, m.z = (float(v) for v in load)
-            publisher.publish(msg)
+            self._send(publisher, msg)
 
     def wait_for_start(self) -> bool:
         """Before the first state: wait for the lockstep controller and the ``wait_for_subscribers`` topics
@@ -418,6 +449,7 @@ def _spin(run: NodeRun, sim_node: SimulatorNode) -> int:
         print(f"{PROGRAM}: error: {str(error).splitlines()[0]}", flush=True, file=sys.stderr)
         return 1
     run.node.get_logger().info(sim_node.loop.summary())
+    run.node.get_logger().info(sim_node.published_per_topic())
     return 0
 
 

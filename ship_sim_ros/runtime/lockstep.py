@@ -19,18 +19,12 @@ import math
 import time
 from collections.abc import Callable
 
+from ..physics.control.autopilot import control_steps
+
 __all__ = ["POLL_SLICE_S", "Lockstep", "control_steps"]
 
 POLL_SLICE_S = 0.05
 """Longest single poll while waiting for a command, so that an interruption (a signal) is seen promptly."""
-
-
-def control_steps(period: float, dt: float) -> int | None:
-    """``period/dt`` when it is a whole number of steps (within round-off), else None."""
-    count = round(period / dt)
-    if count >= 1 and abs(count * dt - period) <= 1e-9 * max(period, dt):
-        return int(count)
-    return None
 
 
 class Lockstep:

@@ -5,11 +5,14 @@ transport (the ROS node, or a test's fake) is a :class:`LoopPort`: it publishes 
 rudder commands waiting for it (they come back through :meth:`SimulationLoop.offer_command`), gives the executor
 (services, parameters) its turn, and says when a shutdown was requested.
 
-- Unlocked: one step at a time; the state is published every ``publish_every`` steps, each step waits for its
-  deadline on the real-time :class:`.pacing.Schedule` (none in ``fast`` mode), and the command timeout policy
-  applies once the last command is older than its timeout (:mod:`.command_timeout`).
+- Unlocked: one step at a time; each topic group is published at its own whole number of steps
+  (:class:`.publication.PublicationSchedule`) and the clock after every step; each step waits for its deadline on
+  the real-time :class:`.pacing.Schedule` (none in ``fast`` mode), and the command timeout policy applies once
+  the last command is older than its timeout (:mod:`.command_timeout`).
 - Lockstep: the state is published, the loop waits for its command (:class:`.lockstep.Lockstep`), then steps one
-  control period (``steps_per_period`` steps) and publishes the next state.
+  control period (``steps_per_period`` steps, the rudder command held) and publishes the next state: the
+  controller's group (:data:`.publication.CONTROL`) and the clock once per period, the other groups at the steps
+  they are due, within the period too (each publication with the clock at its time).
 - :meth:`~SimulationLoop.pause` holds the simulation at the current step (in lockstep at the end of the period being
   stepped), :meth:`~SimulationLoop.resume` restarts the schedule from there, and :meth:`~SimulationLoop.reset` puts
   back a copy of the initial simulation (every force model's memory starts over) at t = 0 and publishes it.
@@ -30,6 +33,7 @@ from ..physics.dynamics.rigid_body import SimulationDiverged
 from .command_timeout import RudderCommand
 from .lockstep import POLL_SLICE_S, Lockstep
 from .pacing import Schedule, ServiceSlot, paced_wait
+from .publication import ALL_GROUPS, CONTROL, GROUPS, PublicationSchedule
 
 __all__ = ["SERVICE_INTERVAL_S", "LoopPort", "SimulationLoop", "stamp_nanoseconds"]
 
@@ -57,8 +61,9 @@ class LoopPort(Protocol):
     def executor_turn(self, timeout_s: float) -> None:
         """Serve what else is waiting (services, parameters), waiting at most ``timeout_s`` for it."""
 
-    def publish_state(self) -> None:
-        """Publish the loop's current state (raises SimulationDiverged rather than publish a non-finite one)."""
+    def publish_state(self, groups: frozenset[str]) -> None:
+        """Publish the loop's current state, the topics of ``groups`` (:mod:`.publication`); raises
+        SimulationDiverged rather than publish a non-finite one."""
 
     def publish_clock(self) -> None:
         """Publish the current sim time as the clock."""
@@ -82,14 +87,15 @@ class SimulationLoop:
         schedule: the real-time schedule (its pace changes with :meth:`change_pace`).
         command: the rudder command and its timeout policy.
         lockstep_timeout_s: in lockstep, the wall time to wait for a state's command (0: forever); None: no lockstep.
-        steps_per_period: in lockstep, the steps of one control period.
-        publish_every: unlocked, the steps between published states.
+        steps_per_period: in lockstep, the steps of one control period (the control group's steps).
+        publication: the steps between publications of each topic group; None: every group at the control
+            group's steps (every period in lockstep, every step unlocked).
         duration: stop advancing at this sim time (0: never) and hold the final state.
     """
 
     def __init__(self, simulation: Any, rudder: Any, port: LoopPort, *, schedule: Schedule, command: RudderCommand,
-                 lockstep_timeout_s: float | None, steps_per_period: int = 1, publish_every: int = 1,
-                 duration: float = 0.0) -> None:
+                 lockstep_timeout_s: float | None, steps_per_period: int = 1,
+                 publication: PublicationSchedule | None = None, duration: float = 0.0) -> None:
         self.sim = simulation
         self.rudder = rudder
         self.port = port
@@ -98,7 +104,11 @@ class SimulationLoop:
         self.lockstep = Lockstep() if lockstep_timeout_s is not None else None
         self.lockstep_timeout_s = lockstep_timeout_s or 0.0
         self.steps_per_period = steps_per_period
-        self.publish_every = publish_every
+        control_every = steps_per_period if lockstep_timeout_s is not None else 1
+        every = dict(publication.every) if publication is not None else dict.fromkeys(GROUPS, control_every)
+        if lockstep_timeout_s is not None:
+            every[CONTROL] = steps_per_period  # the exchange: once per control period
+        self.publication = PublicationSchedule(every)
         self.duration = duration
         self.service = ServiceSlot(SERVICE_INTERVAL_S)
         self.steps = 0
@@ -165,7 +175,7 @@ class SimulationLoop:
             self.port.publish_clock()
             if self.lockstep is not None:
                 self.lockstep.open(stamp_nanoseconds(self.sim.t))
-            self._publish_state()
+            self._publish_state(ALL_GROUPS)
         return left
 
     def pause(self) -> tuple[bool, str]:
@@ -256,7 +266,7 @@ class SimulationLoop:
         self.started = True
         self.schedule.restart(time.monotonic(), self.sim.t)
         port.publish_clock()
-        self._publish(self.lockstep is not None)
+        self._publish(ALL_GROUPS, self.lockstep is not None)
         announced_finish = False
         while not port.stop_requested():
             if self.paused or self.finished():
@@ -278,21 +288,27 @@ class SimulationLoop:
             steps = self.steps_per_period if self.lockstep is not None else 1
             if self.lockstep is not None:
                 self.hold_time = self.sim.t + steps * self.sim.dt
-            for _ in range(steps):
+            for k in range(steps):
                 self.step()
                 self.wait_until_due(generation)
                 if self.generation != generation:
                     break  # reset while waiting: this step belonged to the run before it
-                port.publish_clock()
-                if self.lockstep is None and self.steps % self.publish_every == 0:
-                    self._publish(False)
+                due = self.publication.due(self.step_index())
+                if self.lockstep is None:
+                    port.publish_clock()
+                    if due:
+                        self._publish(due, False)
+                elif k < steps - 1 and not self.finished() and due:
+                    port.publish_clock()  # within the period: the groups due here, with their clock
+                    self._publish(due, False)
                 if self.finished():
                     break
             if self.generation != generation:
                 continue
             self.hold_time = None
             if self.lockstep is not None:
-                self._publish(not self.finished())
+                port.publish_clock()
+                self._publish(self.publication.due(self.step_index()) | {CONTROL}, not self.finished())
 
     def _interrupted(self, generation: int) -> bool:
         return self.port.stop_requested() or self.paused or self.generation != generation
@@ -368,16 +384,20 @@ class SimulationLoop:
             while time.monotonic() < deadline:
                 pass
 
-    def _publish(self, open_period: bool) -> None:
+    def step_index(self) -> int:
+        """The steps from t = 0 to the current time (a reset starts them over)."""
+        return round(self.sim.t / self.sim.dt)
+
+    def _publish(self, groups: frozenset[str], open_period: bool) -> None:
         if open_period:
             self.lockstep.open(stamp_nanoseconds(self.sim.t))
-        self._publish_state()
+        self._publish_state(groups)
         if self.schedule.paced:
             # The process woken to take the state often runs on this core, and the scheduler lets it wait until
             # the simulator blocks again, after the next step (at 100 Hz, p99 delivery 2.1 ms); handing the core
             # over now lets it take the state at once (p99 1.5 ms).
             os.sched_yield()
 
-    def _publish_state(self) -> None:
-        self.port.publish_state()
+    def _publish_state(self, groups: frozenset[str]) -> None:
+        self.port.publish_state(groups)
         self.published_states += 1

@@ -26,7 +26,15 @@ import math
 from ..common.kinematics import wrap_angle
 from ..vessel.manoeuvring_data import DEFAULT_MAX_RUDDER_ANGLE
 
-__all__ = ["HeadingAutopilot", "AutopilotController"]
+__all__ = ["HeadingAutopilot", "AutopilotController", "control_steps"]
+
+
+def control_steps(period: float, dt: float) -> int | None:
+    """``period/dt`` when it is a whole number of steps (within round-off), else None."""
+    count = round(period / dt)
+    if count >= 1 and abs(count * dt - period) <= 1e-9 * max(period, dt):
+        return int(count)
+    return None
 
 
 class HeadingAutopilot:
@@ -88,15 +96,23 @@ class HeadingAutopilot:
 
 
 class AutopilotController:
-    """Closes the loop in a ``Simulation``: before each step, the autopilot sets the rudder's command.
+    """Closes the loop in a ``Simulation``: at each control instant, the autopilot sets the rudder's command.
 
     ``target`` is anything with a ``command`` attribute [rad] (a ``RudderForce``). The autopilot sees the
-    REP 103 heading ψ = ``state[5]`` and the body yaw rate r = ``state[11]``, and is advanced by the step.
+    REP 103 heading ψ = ``state[5]`` and the body yaw rate r = ``state[11]``. It acts every ``steps_per_command``
+    steps (the steps of t = 0, n h, 2 n h, ...: a sampled controller at the rate 1/(n h)), is advanced by its period
+    n h, and the command holds in between (a zero-order hold, as the steering gear of a ship receives it from an
+    autopilot running at its own rate; the simulator node's lockstep does the same with a controller node).
     """
 
-    def __init__(self, autopilot: HeadingAutopilot, target) -> None:
+    def __init__(self, autopilot: HeadingAutopilot, target, steps_per_command: int = 1) -> None:
+        if steps_per_command < 1:
+            raise ValueError(f"steps_per_command must be a positive whole number, found {steps_per_command}")
         self.autopilot = autopilot
         self.target = target
+        self.steps_per_command = int(steps_per_command)
 
     def before_step(self, state, t: float, dt: float) -> None:
-        self.target.command = self.autopilot.command(float(state[5]), float(state[11]), dt)
+        if round(t / dt) % self.steps_per_command == 0:
+            self.target.command = self.autopilot.command(float(state[5]), float(state[11]),
+                                                         self.steps_per_command * dt)
