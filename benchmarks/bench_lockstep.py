@@ -1,9 +1,10 @@
 """Speed of the simulator-autopilot closed loop in lockstep over DDS: round trip and real-time factor.
 
 Starts the ``autopilot`` (``respond_to_state``) and the ``simulator`` (``lockstep``, ``mode: fast``) as separate
-processes in a private domain, on the default scenario (its dt and autopilot gains, as ``ship-sim demo`` does, but
-without the recorder), for ``--duration`` s of sim time, ``--repeats`` times: the first run may pay for a cold
-start (imports, the strip-theory cache), the later ones are warm. For each run it reads from the simulator's log:
+processes in a private domain, on the default scenario (its dt, autopilot gains and control rate: one exchange per
+control period, as ``ship-sim demo`` does, but without the recorder), for ``--duration`` s of sim time,
+``--repeats`` times: the first run may pay for a cold start (imports, the strip-theory cache), the later ones are
+warm. For each run it reads from the simulator's log:
 
 - *closed loop*: wall time from the first step (``starting after ...``) to ``reached duration_s`` (the log lines'
   wall stamps), and the real-time factor sim time / that wall time;
@@ -52,9 +53,14 @@ def read_simulator_log(text: str, duration: float) -> dict:
     return result
 
 
+def control_period(scenario) -> float:
+    """The scenario's control period [s], a whole number of its time steps."""
+    return scenario.control.steps_per_command(scenario.time_step) * scenario.time_step
+
+
 def _autopilot_parameters(scenario) -> dict[str, str]:
     control = scenario.control
-    params = {"respond_to_state": "true", "rate_hz": repr(1.0 / scenario.time_step), "c1": repr(control.c1),
+    params = {"respond_to_state": "true", "rate_hz": repr(1.0 / control_period(scenario)), "c1": repr(control.c1),
               "c2_s": repr(control.c2), "ci_per_s": repr(control.ci)}
     if scenario.ship.manoeuvring is not None:
         params["max_rudder_deg"] = repr(math.degrees(scenario.ship.manoeuvring.max_rudder_angle))
@@ -74,7 +80,8 @@ def run_lockstep(scenario_path: Path, duration: float, domain_id: int, profile: 
     autopilot = start_node("ship_sim_ros.nodes.autopilot", _autopilot_parameters(scenario), env, logs / "autopilot.log")
     simulator = start_node("ship_sim_ros.nodes.simulator", {
         "scenario": str(scenario_path), "dt": repr(scenario.time_step), "mode": "fast", "lockstep": "true",
-        "lockstep_timeout_s": "10.0", "duration_s": repr(duration)}, env, logs / "simulator.log", profile)
+        "control_period_s": repr(control_period(scenario)), "lockstep_timeout_s": "10.0",
+        "duration_s": repr(duration)}, env, logs / "simulator.log", profile)
     try:
         deadline = time.monotonic() + 120.0 + 2.0 * duration
         while "reached duration_s" not in (logs / "simulator.log").read_text(errors="replace"):

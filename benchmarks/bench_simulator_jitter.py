@@ -80,7 +80,8 @@ def measure(duration: float, rate_hz: float, scenario: str, domain_id: int, auto
     period = 1.0 / rate_hz
     started = time.monotonic()
     simulator = start_node("ship_sim_ros.nodes.simulator", {
-        "scenario": scenario, "dt": repr(period), "publish_rate_hz": repr(rate_hz), "mode": "realtime",
+        "scenario": scenario, "dt": repr(period), "publish_rate_hz": repr(rate_hz), "viewer_rate_hz": repr(rate_hz),
+        "mode": "realtime",
         "duration_s": repr(duration), "wait_for_subscribers": "[pose]"}, env, logs / "simulator.log")
     processes.append(simulator)
     first_pose_s = None

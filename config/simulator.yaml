@@ -5,8 +5,8 @@
   ros__parameters:
     scenario: scenarios/default.yaml   # absolute, relative to the working folder, or under config/
     dt: 0.02                           # RK4 time step [s]; replaces the scenario's time_step_s
-    publish_rate_hz: 50.0              # what a controller reads (odom, heading) per sim second; lockstep: every
-                                       # control period instead (each rate: a whole number of steps of dt)
+    publish_rate_hz: 0.0               # what a controller reads (odom, heading) per sim second; 0 = every step;
+                                       # lockstep: every control period (each rate: a whole number of steps of dt)
     viewer_rate_hz: 10.0               # pose, twist, rudder/angle and wave/* per sim second (the recorder's /tf)
     diagnostics_rate_hz: 5.0           # wrench/*, sim/real_time_factor and sim/step_cost_s per sim second
     mode: realtime                     # realtime | fast (as fast as possible) | rtf (real_time_factor); runtime

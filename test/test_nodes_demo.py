@@ -1,14 +1,16 @@
 """``ship-sim demo``: three node processes, an MCAP log, a summary read back from it, and a PNG plot.
 
-Each test its own domain id (``reserve_domain_id``). The demo runs in lockstep, so its summary must equal the
-statistics of the offline run of the same scenario with the library autopilot. It is started with stdin from
-/dev/null, as cron, systemd, nohup, docker and CI start it.
+Each test its own domain id (``reserve_domain_id``). The demo runs in lockstep at the autopilot's rate (the
+scenario's default 10 Hz: one exchange per five steps of 0.02 s), so its summary must equal the statistics of the
+offline run of the same scenario with the library autopilot, sampled where the demo publishes its poses. It is
+started with stdin from /dev/null, as cron, systemd, nohup, docker and CI start it.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import re
 import subprocess
 import sys
 from dataclasses import replace
@@ -25,15 +27,25 @@ from ship_sim_ros.simulation import build_simulation
 pytest.importorskip("rclpy")
 
 BARGE = DATA / "nodes_barge_5dof.yaml"
+CONTROL_PERIOD_S = 0.1
+"""The barge scenario's control period: the autopilot's default 10 Hz (no control.rate_hz in the file)."""
+VIEWER_PERIOD_S = 0.1
+"""config/simulator.yaml's viewer_rate_hz (10 Hz): pose, rudder angle and waves in the log."""
+DIAGNOSTICS_PERIOD_S = 0.2
+"""config/simulator.yaml's diagnostics_rate_hz (5 Hz)."""
 
 
 def offline_statistics(duration: float) -> dict[str, float]:
+    """The offline run's statistics at the demo's pose instants (every VIEWER_PERIOD_S)."""
     scenario = load_scenario(BARGE)
     run = build_simulation(replace(scenario, control=replace(scenario.control, mode="autopilot")))
     sim = run.simulation
+    every = int(round(VIEWER_PERIOD_S / sim.dt))
     rolls, headings, rudder = [sim.state[3]], [sim.state[5]], [run.model.rudder.angle]
-    for _ in range(int(round(duration / sim.dt))):
+    for k in range(1, int(round(duration / sim.dt)) + 1):
         sim.step()
+        if k % every:
+            continue
         rolls.append(sim.state[3])
         headings.append(sim.state[5])
         rudder.append(run.model.rudder.angle)
@@ -56,7 +68,7 @@ def test_demo_records_summarizes_and_plots(tmp_path):
     result = run_demo("--duration", str(duration), "--out", str(out), "--scenario", str(BARGE), "--json")
     assert result.returncode == 0, result.stdout + result.stderr
     summary = json.loads(result.stdout)
-    assert summary["states"] == int(round(duration / 0.02)) + 1
+    assert summary["states"] == int(round(duration / VIEWER_PERIOD_S)) + 1
     assert summary["sim_duration_s"] == pytest.approx(duration)
     assert all(path.endswith(".mcap") and (out / "demo_bag").as_posix() in path for path in summary["mcap"])
     assert (out / "demo_timeseries.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -64,12 +76,30 @@ def test_demo_records_summarizes_and_plots(tmp_path):
         assert summary[key] == pytest.approx(value, abs=1e-9), key
     assert "stopped at t = 6.000 s" in (out / "simulator.log").read_text()
     assert "recorder: wrote" in (out / "recorder.log").read_text()  # finalized on SIGINT, with its statistics
-    assert_log_in_sim_time(out / "demo_bag", duration, 0.02)
+    assert_log_in_sim_time(out / "demo_bag", duration)
+    assert_every_published_message_recorded(out)
 
 
-def assert_log_in_sim_time(bag, duration: float, dt: float) -> None:
-    """The demo's log runs on sim time: /clock every step from 0 to the duration, the poses logged at their header
-    stamps, the Float64 topics (no header) at the clock of their step, /tf at the poses' stamps."""
+def assert_every_published_message_recorded(out) -> None:
+    """The bag holds, on every topic, as many messages as the simulator published (its log says how many) and as
+    the autopilot sent commands: the recorder loses none of them."""
+    from ship_sim_ros.recording.reader import iter_messages
+
+    line = re.search(r"published per topic: (.*)", (out / "simulator.log").read_text()).group(1)
+    published = {topic: int(n) for topic, n in (item.rsplit(" ", 1) for item in line.split(", "))}
+    published[next(t for t in published if t.endswith("/odom")).replace("/odom", "/rudder/command")] = int(
+        re.search(r"stopped after (\d+) commands", (out / "autopilot.log").read_text()).group(1))
+    recorded: dict[str, int] = {}
+    for message in iter_messages(out / "demo_bag"):
+        recorded[message.topic] = recorded.get(message.topic, 0) + 1
+    assert {topic: recorded.get(topic, 0) for topic in published} == published
+    assert any("/wrench/" in topic for topic in published) and published["/clock"] > 0
+
+
+def assert_log_in_sim_time(bag, duration: float) -> None:
+    """The demo's log runs on sim time: /clock at every exchange (and publication) from 0 to the duration, the
+    poses logged at their header stamps, the Float64 topics (no header) at the clock of their state, /tf at the
+    poses' stamps; each group at its own rate."""
     from rclpy.serialization import deserialize_message
 
     from ship_sim_ros.recording.reader import iter_messages
@@ -77,7 +107,11 @@ def assert_log_in_sim_time(bag, duration: float, dt: float) -> None:
     def ns(time) -> int:
         return time.sec * 1_000_000_000 + time.nanosec
 
-    steps = [int(round(k * dt * 1e9)) for k in range(int(round(duration / dt)) + 1)]
+    def instants(period: float) -> list[int]:
+        return [int(round(k * period * 1e9)) for k in range(int(round(duration / period)) + 1)]
+
+    exchanges, viewer, diagnostics = instants(CONTROL_PERIOD_S), instants(VIEWER_PERIOD_S), instants(
+        DIAGNOSTICS_PERIOD_S)
     log_times: dict[str, list[int]] = {}
     stamps: dict[str, list[int]] = {"/clock": [], "pose": []}
     for message in iter_messages(bag):
@@ -87,11 +121,12 @@ def assert_log_in_sim_time(bag, duration: float, dt: float) -> None:
             decoded = deserialize_message(message.data, demo._message_class(message.channel.type_name))
             stamps[name].append(ns(decoded.clock) if name == "/clock" else ns(decoded.header.stamp))
     assert "/clock" in log_times, sorted(log_times)
-    assert log_times["/clock"] == stamps["/clock"] == steps
-    assert log_times["pose"] == stamps["pose"] == steps
-    for name in ("heading", "wave/elevation", "rudder/angle", "tf"):
-        assert log_times[name] == steps, name
-    assert log_times["sim/step_cost_s"] == steps[1:]  # the cost of each step, with the state it reached
+    assert log_times["/clock"] == stamps["/clock"] == sorted(set(exchanges) | set(viewer) | set(diagnostics))
+    assert log_times["heading"] == log_times["odom"] == exchanges
+    assert log_times["pose"] == stamps["pose"] == viewer
+    for name in ("wave/elevation", "rudder/angle", "tf"):
+        assert log_times[name] == viewer, name
+    assert log_times.get("sim/step_cost_s", []) == diagnostics[1:]  # the steps' cost, with the state they reached
 
 
 def test_demo_watches_a_run_that_is_over_at_once(tmp_path):
@@ -106,9 +141,9 @@ def test_demo_watches_a_run_that_is_over_at_once(tmp_path):
     result = run_demo("--duration", str(duration), "--out", str(out), "--scenario", str(BARGE), "--json")
     assert result.returncode == 0, result.stdout + result.stderr
     summary = json.loads(result.stdout)
-    assert summary["states"] == int(round(duration / 0.02)) + 1
+    assert summary["states"] == int(round(duration / VIEWER_PERIOD_S)) + 1
     assert "stopped at t = 0.100 s" in (out / "simulator.log").read_text()
-    assert_log_in_sim_time(out / "demo_bag", duration, 0.02)  # the recorder had the clock from the first step
+    assert_log_in_sim_time(out / "demo_bag", duration)  # the recorder had the clock from the first step
 
 
 def test_the_simulator_waits_for_a_late_monitor(tmp_path, monkeypatch):
@@ -141,7 +176,7 @@ def test_the_simulator_waits_for_a_late_monitor(tmp_path, monkeypatch):
 
     monkeypatch.setattr(demo, "_ClockMonitor", LateMonitor)
     summary = demo.run_demo(BARGE, 0.1, out, domain_id=reserve_domain_id())
-    assert summary.states == 6
+    assert summary.states == 2  # t = 0 and 0.1 s
     assert "stopped at t = 0.100 s" in simulator_log.read_text()
 
 

@@ -249,7 +249,7 @@ BAD_SIMULATOR_PARAMETERS = [
     ({"scenario": "no/such/scenario.yaml"}, "scenario"),
     ({"command_timeout_policy": "drift"}, "command_timeout_policy"),
     ({"lockstep": True, "control_period_s": 0.03}, "control_period_s"),
-    ({"publish_rate_hz": 0.0}, "publish_rate_hz"),
+    ({"publish_rate_hz": -1.0}, "publish_rate_hz"),
     ({"publish_rate_hz": 30.0}, "publish_rate_hz"),  # 1/30 s is no whole number of steps of 0.02 s
     ({"viewer_rate_hz": 20.0}, "viewer_rate_hz"),
     ({"diagnostics_rate_hz": -5.0}, "diagnostics_rate_hz"),

@@ -183,7 +183,7 @@ class ControlSpec:
     """The autopilot's rate [Hz]; None: :data:`DEFAULT_CONTROL_PERIOD_S` rounded to a whole number of steps."""
 
     def steps_per_command(self, time_step: float) -> int | None:
-        """The time steps of ``time_step`` [s] in one control period; None when ``rate`` does not give a whole number."""
+        """The steps of ``time_step`` [s] in one control period; None when ``rate`` does not give a whole number."""
         if self.rate is None:
             return max(1, round(DEFAULT_CONTROL_PERIOD_S / time_step))
         return control_steps(1.0 / self.rate, time_step)

@@ -2,10 +2,15 @@
 
 A small launcher (ROS 2 launch is not installed here): it starts the nodes in a private namespace and
 ``ROS_DOMAIN_ID`` with discovery limited to this machine, runs the scenario (default: config/scenarios/default.yaml)
-in lockstep as fast as the closed loop allows (the simulator advances when the autopilot has answered each state,
-so the run is reproducible and faster than real time), and stops when ``--duration`` seconds of sim time have been
-published. Then it stops the nodes (SIGINT, wait; SIGTERM, then SIGKILL on timeout), simulator and autopilot first
-and the recorder last, so that the recorder finalizes its MCAP file.
+in lockstep as fast as the closed loop allows, and stops when ``--duration`` seconds of sim time have been
+published. The closed loop runs at the autopilot's rate, the scenario's ``control.rate_hz`` (default 10 Hz): one
+exchange of state (``odom``, ``heading``, ``/clock``) and command per control period, the physics sub-stepped at the
+scenario's time step in between with the command held, as the offline ``ship-sim run`` does; so the run is
+reproducible, equal to the offline one, and faster than real time. The other topics go out at their own rates in sim
+time (config/simulator.yaml: ``viewer_rate_hz`` for pose, twist, rudder angle and waves, from which the recorder
+composes /tf; ``diagnostics_rate_hz`` for the wrenches). Then it stops the nodes (SIGINT, wait; SIGTERM, then
+SIGKILL on timeout), simulator and autopilot first and the recorder last, so that the recorder finalizes its MCAP
+file.
 
 The log runs on sim time: the simulator publishes ``/clock`` and the recorder, with ``log_time: header``, logs each
 message at its header stamp (the latest /clock for messages without one, the Float64 topics), so Foxglove's
@@ -348,12 +353,13 @@ def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id:
         # publishes once the recorder has subscribed. It leaves out the live view's markers (large and redrawn).
         recorder_args = [*common, "--params-file", str(config / "recorder.yaml"), "-p", f"output:={bag}",
                          "-p", "log_time:=header", "-p", "exclude_topics:=[visual/hull, visual/waves]"]
-        recorder_args += ["-p", f"hull.ship_file:={_ship_file_of(loaded)}"]
+        recorder_args += ["-p", f"hull.ship_file:={_ship_file_of(loaded)}", "-p", "tf.source_topics:=[pose]"]
         nodes.start("recorder", recorder_args)
-        control = loaded.control  # the scenario's autopilot gains and set-point (defaults: the thesis's)
+        control = loaded.control  # the scenario's autopilot gains, rate and set-point (defaults: the thesis's)
+        control_period = control.steps_per_command(dt) * dt
         autopilot_args = [*common, "--params-file", str(config / "autopilot.yaml"), "-p", "respond_to_state:=true",
-                          "-p", f"rate_hz:={1.0 / dt!r}", "-p", f"c1:={control.c1!r}", "-p", f"c2_s:={control.c2!r}",
-                          "-p", f"ci_per_s:={control.ci!r}"]
+                          "-p", f"rate_hz:={1.0 / control_period!r}", "-p", f"c1:={control.c1!r}",
+                          "-p", f"c2_s:={control.c2!r}", "-p", f"ci_per_s:={control.ci!r}"]
         if loaded.ship.manoeuvring is not None:  # saturate where the steering gear does, as the offline autopilot
             autopilot_args += ["-p", f"max_rudder_deg:={math.degrees(loaded.ship.manoeuvring.max_rudder_angle)!r}"]
         if control.heading_setpoint is not None:
@@ -366,7 +372,8 @@ def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id:
                                   "-p", f"scenario:={scenario_path}", "-p", f"dt:={dt!r}",
                                   "-p", f"mode:={'fast' if foxglove_port is None else 'realtime'}",
                                   "-p", f"visual_rate_hz:={0.0 if foxglove_port is None else 2.0}",
-                                  "-p", "lockstep:=true", "-p", "publish_clock:=true",
+                                  "-p", "lockstep:=true", "-p", f"control_period_s:={control_period!r}",
+                                  "-p", "publish_clock:=true",
                                   "-p", f"duration_s:={duration!r}",
                                   "-p", f"wait_for_subscribers:={START_GATE!r}"])
         monitor.wait_for_sim_time(duration, nodes, STARTUP_TIMEOUT_S + 5.0 * duration)

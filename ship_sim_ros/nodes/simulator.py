@@ -13,8 +13,8 @@ is stamped with sim time (0 at the start). Topics are relative, so a namespace a
 Published in three groups, each at its own rate in sim time (a whole number of steps of ``dt``, else the node
 stops with a one-line error; :mod:`ship_sim_ros.runtime.publication`):
 
-- what a controller reads, every ``1/publish_rate_hz`` (in lockstep at every exchange, once per
-  ``control_period_s``):
+- what a controller reads, every ``1/publish_rate_hz`` (0, the default: every step; in lockstep at every
+  exchange, once per ``control_period_s``):
 
   - ``odom`` (nav_msgs/Odometry): G in the world frame (``world_frame_id``, ENU), attitude ZYX, and the
     body-frame velocities at G in the child frame (``body_frame_id``, FLU);
@@ -111,14 +111,18 @@ MAX_DT_S = 1.0
 """Largest RK4 step accepted [s]: the models' periods (roll, encounter) are seconds long."""
 MAX_REAL_TIME_FACTOR = 1000.0
 """Largest ``real_time_factor`` accepted; beyond that, ``mode: fast`` says what is meant."""
+FLUSH_TIMEOUT_S = 2.0
+"""At exit, how long at most to wait for the reliable subscribers (a recorder) to acknowledge every message sent:
+a writer that exits first takes the messages still to be (re)sent with it (a loaded recorder lost the last 0.6 s
+of a live demo's poses)."""
 
 PARAMETERS: tuple[Param, ...] = (
     Param("scenario", "str", "scenarios/default.yaml", "scenario YAML file (absolute, relative to the working "
           "folder, or under config/)"),
     Param("dt", "float", 0.02, "RK4 time step; replaces the scenario's time_step_s [s]", exclusive_minimum=0.0,
           maximum=MAX_DT_S),
-    Param("publish_rate_hz", "float", 50.0, "rate of what a controller reads (odom, heading) in sim time; lockstep: "
-          "every control period instead [Hz]", exclusive_minimum=0.0),
+    Param("publish_rate_hz", "float", 0.0, "rate of what a controller reads (odom, heading) in sim time; 0 = every "
+          "step; lockstep: every control period instead [Hz]", minimum=0.0),
     Param("viewer_rate_hz", "float", 10.0, "rate of pose, twist, rudder/angle and the wave topics in sim time [Hz]",
           exclusive_minimum=0.0),
     Param("diagnostics_rate_hz", "float", 5.0, "rate of the wrenches, sim/real_time_factor and sim/step_cost_s in "
@@ -162,6 +166,8 @@ class SimulatorNode:
         self.node, self.values, self.run, self.log = node, values, run, node.get_logger()
         self.signals: Any = None
         self.sent: dict[Any, int] = {}
+        self._warned: dict[tuple[Any, int], float] = {}
+        """When each throttled warning's call site last logged (monotonic wall time)."""
         """Messages sent per publisher."""
         self.executor: Any = None
         sim, rudder = run.simulation, run.model.rudder
@@ -175,9 +181,11 @@ class SimulatorNode:
                 raise ParameterError(f"parameter 'control_period_s': expected a whole multiple of dt ({dt:g} s), "
                                      f"got {period!r}")
             steps_per_period = steps
-        every = {}
+        every = {CONTROL: 1}
         for group, name in ((CONTROL, "publish_rate_hz"), (VIEWER, "viewer_rate_hz"),
                             (DIAGNOSTICS, "diagnostics_rate_hz")):
+            if group == CONTROL and (self.lockstep_enabled or not values[name]):
+                continue  # every exchange (SimulationLoop) or every step
             steps = steps_of_rate(values[name], dt)
             if steps is None:
                 raise ParameterError(f"parameter '{name}': expected a rate whose period is a whole number of steps "
@@ -304,10 +312,16 @@ class SimulatorNode:
         self.log.info(text)
 
     def warning(self, text: str, throttle_s: float = 0.0) -> None:
+        """A warning, at most once per ``throttle_s`` from each line that calls this. (rclpy's own throttle takes
+        this method's one call site for all of them, and raises when two of them ask for different periods: a
+        lockstep timeout, 2 s, then a schedule restart, 5 s, stopped the node.)"""
         if throttle_s:
-            self.log.warning(text, throttle_duration_sec=throttle_s)
-        else:
-            self.log.warning(text)
+            caller = sys._getframe(1)
+            site, now = (caller.f_code, caller.f_lineno), time.monotonic()
+            if now - self._warned.get(site, -math.inf) < throttle_s:
+                return
+            self._warned[site] = now
+        self.log.warning(text)
 
     def _send(self, publisher: Any, msg: Any) -> None:
         """``msg`` on ``publisher`` when someone listens (matched now), counted per topic."""
@@ -401,6 +415,15 @@ class SimulatorNode:
             f.x, f.y, f.z, m.x, m.y, m.z = (float(v) for v in load)
             self._send(publisher, msg)
 
+    def flush(self, timeout_s: float = FLUSH_TIMEOUT_S) -> list[str]:
+        """Wait until every subscriber has acknowledged every message sent, at most ``timeout_s`` in all; the
+        topics still waiting then."""
+        from rclpy.duration import Duration
+
+        end = time.monotonic() + timeout_s
+        return [p.topic_name for p in self.publishers()
+                if not p.wait_for_all_acked(Duration(seconds=max(0.0, end - time.monotonic())))]
+
     def wait_for_start(self) -> bool:
         """Before the first state: wait for the lockstep controller and the ``wait_for_subscribers`` topics
         (:func:`.start_gate.wait_for_start`); False when a signal came first."""
@@ -448,6 +471,9 @@ def _spin(run: NodeRun, sim_node: SimulatorNode) -> int:
     except SimulationDiverged as error:
         print(f"{PROGRAM}: error: {str(error).splitlines()[0]}", flush=True, file=sys.stderr)
         return 1
+    unacknowledged = sim_node.flush()
+    if unacknowledged:
+        run.node.get_logger().warning(f"exiting with messages not acknowledged on {', '.join(unacknowledged)}")
     run.node.get_logger().info(sim_node.loop.summary())
     run.node.get_logger().info(sim_node.published_per_topic())
     return 0

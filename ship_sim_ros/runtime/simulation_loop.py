@@ -114,6 +114,8 @@ class SimulationLoop:
         self.steps = 0
         self.published_states = 0
         self.step_cost_sum = 0.0
+        self.step_time_total = 0.0
+        """Wall time spent in the RK4 steps since the start [s] (the physics' share of the run)."""
         self.step_cost_count = 0
         self.forces_time: float | None = None
         """Sim time of the start of the last step, at which ``sim.last_forces`` were evaluated (None: no step)."""
@@ -212,7 +214,9 @@ class SimulationLoop:
             # A non-finite intermediate RK4 stage can fail inside a force model before the step's own check.
             raise SimulationDiverged(f"simulation diverged at t = {start_time:.3f} s ({type(error).__name__} in the "
                                      f"force models: {error})") from None
-        self.step_cost_sum += time.perf_counter() - began
+        cost = time.perf_counter() - began
+        self.step_cost_sum += cost
+        self.step_time_total += cost
         self.step_cost_count += 1
         self.forces_time = start_time
         self.steps += 1
@@ -247,8 +251,9 @@ class SimulationLoop:
 
     def summary(self) -> str:
         """One line of statistics for the log at exit."""
-        text = (f"stopped at t = {self.sim.t:.3f} s after {self.steps} steps ({self.published_states} states "
-                f"published); commands accepted {self.command.accepted}, rejected {self.command.rejected}")
+        text = (f"stopped at t = {self.sim.t:.3f} s after {self.steps} steps ({self.step_time_total:.3f} s of wall "
+                f"time in them; {self.published_states} states published); commands accepted "
+                f"{self.command.accepted}, rejected {self.command.rejected}")
         if self.lockstep is not None:
             text += "; " + self.lockstep.summary()
         schedule = self.schedule
