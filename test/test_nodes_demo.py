@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import re
 import subprocess
 import sys
@@ -192,3 +193,22 @@ def test_demo_rejects_a_bad_foxglove_port_before_starting_any_node(tmp_path, por
     expected = f"ship-sim demo: error: --foxglove: expected a TCP port from 1 to 65535, found {port}"
     assert result.stderr.strip() == expected
     assert not (tmp_path / "out").exists()
+
+
+def test_the_recorder_runs_as_a_batch_process(tmp_path, monkeypatch):
+    """The demo starts the recorder under SCHED_BATCH (it must not preempt the closed loop at each message it is
+    woken for); the other nodes keep the normal policy."""
+    if not hasattr(os, "SCHED_BATCH"):
+        pytest.skip("no SCHED_BATCH on this platform")
+    probe = tmp_path / "probe.py"
+    probe.write_text("import os, sys\nprint(os.sched_getscheduler(0))\n")
+    monkeypatch.setattr(demo, "NODE_MODULES", {"recorder": "probe", "autopilot": "probe"})
+    nodes = demo._Nodes(tmp_path, dict(os.environ, PYTHONPATH=str(tmp_path)))
+    nodes.start("recorder", [], batch=demo.RECORDER_BATCH)
+    nodes.start("autopilot", [])
+    policies = {}
+    for name in ("recorder", "autopilot"):
+        nodes.processes[name].wait(30)
+        nodes.logs[name].close()
+        policies[name] = int((tmp_path / f"{name}.log").read_text().split()[0])
+    assert policies == {"recorder": os.SCHED_BATCH, "autopilot": os.SCHED_OTHER}

@@ -64,8 +64,19 @@ the recorder and the monitor on the clock, each by name, so that a live viewer s
 them."""
 MONITOR_POLL_S = 0.05
 """How often the demo's monitor looks at the clock [s] (it keeps the latest ten)."""
+RECORDER_BATCH = True
+"""The recorder runs under Linux's SCHED_BATCH policy: woken by each message (each DDS delivery wakes its reader
+thread), a normal process preempts the simulator at once, and on two cores the closed loop paid a context switch per
+message; a batch process does not preempt on wake-up (sched(7)) and takes its messages when a core is free (it logs
+them at their header stamps, so its latency changes nothing in the log)."""
 STARTUP_TIMEOUT_S = 60.0
 STOP_TIMEOUT_S = 15.0
+
+
+def _batch_policy() -> None:
+    """SCHED_BATCH for this process and the threads it starts (no privilege needed; a no-op where unknown)."""
+    if hasattr(os, "SCHED_BATCH"):
+        os.sched_setscheduler(0, os.SCHED_BATCH, os.sched_param(0))
 
 
 class DemoError(RuntimeError):
@@ -189,11 +200,13 @@ class _Nodes:
         self.processes: dict[str, subprocess.Popen] = {}
         self.logs: dict[str, Any] = {}
 
-    def start(self, name: str, ros_args: list[str]) -> None:
+    def start(self, name: str, ros_args: list[str], batch: bool = False) -> None:
+        """Start node ``name``; ``batch``: under the SCHED_BATCH policy (see :data:`BATCH_NODES`)."""
         log = open(self.out / f"{name}.log", "wb")
         self.logs[name] = log
         self.processes[name] = subprocess.Popen([sys.executable, "-m", NODE_MODULES[name], "--ros-args", *ros_args],
-                                                stdout=log, stderr=subprocess.STDOUT, env=self.env)
+                                                stdout=log, stderr=subprocess.STDOUT, env=self.env,
+                                                preexec_fn=_batch_policy if batch else None)
 
     def failed(self) -> str | None:
         for name, process in self.processes.items():
@@ -354,7 +367,7 @@ def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id:
         recorder_args = [*common, "--params-file", str(config / "recorder.yaml"), "-p", f"output:={bag}",
                          "-p", "log_time:=header", "-p", "exclude_topics:=[visual/hull, visual/waves]"]
         recorder_args += ["-p", f"hull.ship_file:={_ship_file_of(loaded)}", "-p", "tf.source_topics:=[pose]"]
-        nodes.start("recorder", recorder_args)
+        nodes.start("recorder", recorder_args, batch=RECORDER_BATCH)
         control = loaded.control  # the scenario's autopilot gains, rate and set-point (defaults: the thesis's)
         control_period = control.steps_per_command(dt) * dt
         autopilot_args = [*common, "--params-file", str(config / "autopilot.yaml"), "-p", "respond_to_state:=true",
