@@ -1,4 +1,5 @@
-"""Scenario files (YAML): a ship, a sea, a speed and heading, and the run settings; and the simulation they define.
+"""Scenario files (YAML): a ship, a sea, a speed and heading, and the run settings (the simulation they define is
+:func:`ship_sim_ros.simulation.build_simulation`).
 
 Layout::
 
@@ -23,6 +24,7 @@ Layout::
       c2_s: 0.85
       ci_per_s: 0.0
       rudder_deg: 10.0                 # fixed_rudder: positive turns to starboard
+      rate_hz: 10.0                    # autopilot: commands per second, the rudder held in between
     duration_s: 300
     time_step_s: 0.05
 
@@ -68,6 +70,13 @@ key                            range, and why
 ``control.ci_per_s``           0..1 per s: the integral gain corrects a slow bias, over tens of seconds
 ``control.rudder_deg``         within ± the ship's ``max_angle_deg`` (±90 without a manoeuvring block): the
                                steering gear could not hold more
+``control.rate_hz``            0.1..100 Hz (:data:`CONTROL_RATE_RANGE_HZ`), a period 1/rate of a whole number of
+                               time steps (the rudder command is held between control instants); default: the
+                               whole number of steps nearest to :data:`DEFAULT_CONTROL_PERIOD_S` (10 Hz). A
+                               sampled controller needs ω_c h ≈ 0.15..0.5 for its crossover frequency ω_c (Åström
+                               & Wittenmark, *Computer-Controlled Systems*, 3rd ed. 1997, §7.2): a heading loop
+                               crosses over below 0.5 rad/s (the ship's time constant L/U is seconds to a minute),
+                               so 10 Hz is ample, and 0.1 Hz would be too slow for any ship
 ``duration_s``                 0 < t <= 1e6 s (:data:`MAX_DURATION_S`, 11.6 days of ship time)
 ``time_step_s``                1e-4..1 s (:data:`TIME_STEP_RANGE_S`), no longer than ``duration_s``, and at least
                                :data:`STEPS_PER_WAVE_PERIOD` steps per wave period (the peak period in an
@@ -82,20 +91,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..physics.common.constants import GRAVITY
-from ..physics.common.kinematics import initial_state
-from ..physics.control.autopilot import AutopilotController, HeadingAutopilot
-from ..physics.dynamics.assembly import MODELS, ModelOptions, WaveInducedModel, build_model
-from ..physics.dynamics.rigid_body import Simulation
-from ..physics.sea.spectra import SPECTRA, irregular_sea
-from ..physics.sea.waves import WaveField, wavenumber
-from ..physics.vessel.hydrostatics import Equilibrium
+from ..physics.control.autopilot import control_steps
+from ..physics.dynamics.assembly import MODELS, ModelOptions
+from ..physics.sea.spectra import SPECTRA
+from ..physics.sea.waves import wavenumber
 from ..physics.vessel.ship import Ship
-from .cache import default_cache_directory
 from .config import ConfigError, ConfigNode, load_yaml, resolve_config_path
 from .ship_file import load_ship
 
-__all__ = ["SeaSpec", "ControlSpec", "Scenario", "ScenarioSimulation", "CONTROL_MODES", "load_scenario",
-           "build_simulation", "wave_field"]
+__all__ = ["SeaSpec", "ControlSpec", "Scenario", "CONTROL_MODES", "load_scenario"]
 
 KNOT = 1852.0 / 3600.0
 CONTROL_MODES = ("autopilot", "fixed_rudder", "external")
@@ -114,6 +118,10 @@ MAX_DERIVATIVE_GAIN_S = 100.0
 """The largest autopilot derivative gain c2 [s]."""
 MAX_INTEGRAL_GAIN_PER_S = 1.0
 """The largest autopilot integral gain ci [1/s]."""
+CONTROL_RATE_RANGE_HZ = (0.1, 100.0)
+"""The slowest and the fastest autopilot rate [Hz]."""
+DEFAULT_CONTROL_PERIOD_S = 0.1
+"""The autopilot's period without ``control.rate_hz`` [s]: 10 Hz, the autopilot node's default rate."""
 MAX_DURATION_S = 1.0e6
 """The longest run [s], 11.6 days of ship time."""
 TIME_STEP_RANGE_S = (1.0e-4, 1.0)
@@ -145,6 +153,18 @@ class SeaSpec:
             return 2.0 * math.pi / self.frequency
         return self.peak_period if self.kind == "irregular" else None
 
+    @property
+    def representative_frequency(self) -> float | None:
+        """The frequency that stands for the sea: ω (regular) or the spectral peak 2π/T_p (irregular) [rad/s]; None
+        in calm water."""
+        period = self.period
+        return None if period is None else (self.frequency if self.kind == "regular" else 2.0 * math.pi / period)
+
+    def direction(self, ship_heading: float) -> float:
+        """The (mean) wave direction β = ψ + μ for a ship heading ψ = ``ship_heading``, world ENU (the direction the
+        waves travel towards, docs/conventions.md) [rad]."""
+        return ship_heading + self.relative_heading
+
 
 @dataclass(frozen=True)
 class ControlSpec:
@@ -159,6 +179,14 @@ class ControlSpec:
     c2: float = 0.85
     ci: float = 0.0
     rudder: float = 0.0
+    rate: float | None = None
+    """The autopilot's rate [Hz]; None: :data:`DEFAULT_CONTROL_PERIOD_S` rounded to a whole number of steps."""
+
+    def steps_per_command(self, time_step: float) -> int | None:
+        """The steps of ``time_step`` [s] in one control period; None when ``rate`` does not give a whole number."""
+        if self.rate is None:
+            return max(1, round(DEFAULT_CONTROL_PERIOD_S / time_step))
+        return control_steps(1.0 / self.rate, time_step)
 
 
 @dataclass(frozen=True)
@@ -291,6 +319,10 @@ def load_scenario(path: str | Path) -> Scenario:
         root.check(time_step <= sea.period / STEPS_PER_WAVE_PERIOD, "time_step_s",
                    f"at least {STEPS_PER_WAVE_PERIOD} steps per wave period ({sea.period:.4g} s), a step <= "
                    f"{sea.period / STEPS_PER_WAVE_PERIOD:.4g} s", time_step)
+    if control.steps_per_command(time_step) is None:
+        nearest = 1.0 / (max(1, round(1.0 / (control.rate * time_step))) * time_step)
+        raise ConfigError(path, "control.rate_hz", f"a rate whose period is a whole number of time steps of "
+                          f"{time_step:g} s (such as {nearest:.6g} Hz)", control.rate)
     return Scenario(path, ship, model, speed, heading, sea, duration, time_step, depth, initial, options, control)
 
 
@@ -302,58 +334,8 @@ def _read_control(node: ConfigNode, max_rudder_deg: float) -> ControlSpec:
                        c2=node.number("c2_s", 0.85, minimum=0.0, maximum=MAX_DERIVATIVE_GAIN_S),
                        ci=node.number("ci_per_s", 0.0, minimum=0.0, maximum=MAX_INTEGRAL_GAIN_PER_S),
                        rudder=math.radians(node.number("rudder_deg", 0.0, minimum=-max_rudder_deg,
-                                                       maximum=max_rudder_deg)))
+                                                       maximum=max_rudder_deg)),
+                       rate=node.number("rate_hz", None, minimum=CONTROL_RATE_RANGE_HZ[0],
+                                        maximum=CONTROL_RATE_RANGE_HZ[1]) if node.has("rate_hz") else None)
     node.finish()
     return spec
-
-
-def wave_field(sea: SeaSpec, ship_heading: float, depth: float = math.inf) -> WaveField:
-    """The incident wave field of ``sea`` for a ship heading ``ship_heading`` (β = ψ + μ)."""
-    direction = ship_heading + sea.relative_heading
-    if sea.kind == "calm":
-        return WaveField.calm()
-    if sea.kind == "regular":
-        return WaveField.regular(sea.amplitude, sea.frequency, direction, depth=depth)
-    return irregular_sea(sea.spectrum, sea.significant_height, sea.peak_period, direction, gamma=sea.gamma,
-                         spreading_s=sea.spreading_s, n_components=sea.components, seed=sea.seed, depth=depth)
-
-
-@dataclass
-class ScenarioSimulation:
-    """A scenario's simulation, with the wave field it runs in and the calm-water equilibrium it starts from.
-
-    ``model.rudder`` (5dof, 6dof) is the rudder whose ``command`` steers the ship: the ``autopilot`` sets it
-    before every step in the autopilot mode; in the external mode the caller (the simulator node) sets it.
-    """
-
-    scenario: Scenario
-    simulation: Simulation
-    waves: WaveField
-    equilibrium: Equilibrium
-    model: WaveInducedModel
-    autopilot: HeadingAutopilot | None = None
-
-
-def build_simulation(scenario: Scenario) -> ScenarioSimulation:
-    """The simulation of a scenario, started from the calm-water equilibrium plus the initial disturbance."""
-    ship = scenario.ship
-    waves = wave_field(scenario.sea, scenario.heading, scenario.water_depth)
-    model = build_model(ship, waves, scenario.speed, scenario.time_step, scenario.model, scenario.options,
-                        cache_dir=default_cache_directory())
-    eq = model.equilibrium
-    state = initial_state(eq, speed=scenario.speed, heading=scenario.heading,
-                          heave=scenario.initial.get("heave", 0.0), roll=scenario.initial.get("roll", 0.0),
-                          pitch=scenario.initial.get("pitch", 0.0))
-    controllers = []
-    autopilot = None
-    control = scenario.control
-    if model.rudder is not None:
-        if control.mode == "autopilot":
-            setpoint = scenario.heading if control.heading_setpoint is None else control.heading_setpoint
-            autopilot = HeadingAutopilot(control.c1, control.c2, control.ci, setpoint,
-                                         max_rudder=model.rudder.actuator.max_angle)
-            controllers.append(AutopilotController(autopilot, model.rudder))
-        elif control.mode == "fixed_rudder":
-            model.rudder.command = control.rudder
-    simulation = Simulation(model.dynamics, state, dt=scenario.time_step, controllers=controllers)
-    return ScenarioSimulation(scenario, simulation, waves, eq, model, autopilot)

@@ -2,10 +2,15 @@
 
 A small launcher (ROS 2 launch is not installed here): it starts the nodes in a private namespace and
 ``ROS_DOMAIN_ID`` with discovery limited to this machine, runs the scenario (default: config/scenarios/default.yaml)
-in lockstep as fast as the closed loop allows (the simulator advances when the autopilot has answered each state,
-so the run is reproducible and faster than real time), and stops when ``--duration`` seconds of sim time have been
-published. Then it stops the nodes (SIGINT, wait; SIGTERM, then SIGKILL on timeout), simulator and autopilot first
-and the recorder last, so that the recorder finalizes its MCAP file.
+in lockstep as fast as the closed loop allows, and stops when ``--duration`` seconds of sim time have been
+published. The closed loop runs at the autopilot's rate, the scenario's ``control.rate_hz`` (default 10 Hz): one
+exchange of state (``odom``, ``heading``, ``/clock``) and command per control period, the physics sub-stepped at the
+scenario's time step in between with the command held, as the offline ``ship-sim run`` does; so the run is
+reproducible, equal to the offline one, and faster than real time. The other topics go out at their own rates in sim
+time (config/simulator.yaml: ``viewer_rate_hz`` for pose, twist, rudder angle and waves, from which the recorder
+composes /tf; ``diagnostics_rate_hz`` for the wrenches). Then it stops the nodes (SIGINT, wait; SIGTERM, then
+SIGKILL on timeout), simulator and autopilot first and the recorder last, so that the recorder finalizes its MCAP
+file.
 
 The log runs on sim time: the simulator publishes ``/clock`` and the recorder, with ``log_time: header``, logs each
 message at its header stamp (the latest /clock for messages without one, the Float64 topics), so Foxglove's
@@ -59,8 +64,19 @@ the recorder and the monitor on the clock, each by name, so that a live viewer s
 them."""
 MONITOR_POLL_S = 0.05
 """How often the demo's monitor looks at the clock [s] (it keeps the latest ten)."""
+RECORDER_BATCH = True
+"""The recorder runs under Linux's SCHED_BATCH policy: woken by each message (each DDS delivery wakes its reader
+thread), a normal process preempts the simulator at once, and on two cores the closed loop paid a context switch per
+message; a batch process does not preempt on wake-up (sched(7)) and takes its messages when a core is free (it logs
+them at their header stamps, so its latency changes nothing in the log)."""
 STARTUP_TIMEOUT_S = 60.0
 STOP_TIMEOUT_S = 15.0
+
+
+def _batch_policy() -> None:
+    """SCHED_BATCH for this process and the threads it starts (no privilege needed; a no-op where unknown)."""
+    if hasattr(os, "SCHED_BATCH"):
+        os.sched_setscheduler(0, os.SCHED_BATCH, os.sched_param(0))
 
 
 class DemoError(RuntimeError):
@@ -184,11 +200,13 @@ class _Nodes:
         self.processes: dict[str, subprocess.Popen] = {}
         self.logs: dict[str, Any] = {}
 
-    def start(self, name: str, ros_args: list[str]) -> None:
+    def start(self, name: str, ros_args: list[str], batch: bool = False) -> None:
+        """Start node ``name``; ``batch``: under the SCHED_BATCH policy (see :data:`BATCH_NODES`)."""
         log = open(self.out / f"{name}.log", "wb")
         self.logs[name] = log
         self.processes[name] = subprocess.Popen([sys.executable, "-m", NODE_MODULES[name], "--ros-args", *ros_args],
-                                                stdout=log, stderr=subprocess.STDOUT, env=self.env)
+                                                stdout=log, stderr=subprocess.STDOUT, env=self.env,
+                                                preexec_fn=_batch_policy if batch else None)
 
     def failed(self) -> str | None:
         for name, process in self.processes.items():
@@ -348,12 +366,13 @@ def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id:
         # publishes once the recorder has subscribed. It leaves out the live view's markers (large and redrawn).
         recorder_args = [*common, "--params-file", str(config / "recorder.yaml"), "-p", f"output:={bag}",
                          "-p", "log_time:=header", "-p", "exclude_topics:=[visual/hull, visual/waves]"]
-        recorder_args += ["-p", f"hull.ship_file:={_ship_file_of(loaded)}"]
-        nodes.start("recorder", recorder_args)
-        control = loaded.control  # the scenario's autopilot gains and set-point (defaults: the thesis's)
+        recorder_args += ["-p", f"hull.ship_file:={_ship_file_of(loaded)}", "-p", "tf.source_topics:=[pose]"]
+        nodes.start("recorder", recorder_args, batch=RECORDER_BATCH)
+        control = loaded.control  # the scenario's autopilot gains, rate and set-point (defaults: the thesis's)
+        control_period = control.steps_per_command(dt) * dt
         autopilot_args = [*common, "--params-file", str(config / "autopilot.yaml"), "-p", "respond_to_state:=true",
-                          "-p", f"rate_hz:={1.0 / dt!r}", "-p", f"c1:={control.c1!r}", "-p", f"c2_s:={control.c2!r}",
-                          "-p", f"ci_per_s:={control.ci!r}"]
+                          "-p", f"rate_hz:={1.0 / control_period!r}", "-p", f"c1:={control.c1!r}",
+                          "-p", f"c2_s:={control.c2!r}", "-p", f"ci_per_s:={control.ci!r}"]
         if loaded.ship.manoeuvring is not None:  # saturate where the steering gear does, as the offline autopilot
             autopilot_args += ["-p", f"max_rudder_deg:={math.degrees(loaded.ship.manoeuvring.max_rudder_angle)!r}"]
         if control.heading_setpoint is not None:
@@ -366,7 +385,8 @@ def _run_demo(scenario: str | Path, duration: float, out: str | Path, domain_id:
                                   "-p", f"scenario:={scenario_path}", "-p", f"dt:={dt!r}",
                                   "-p", f"mode:={'fast' if foxglove_port is None else 'realtime'}",
                                   "-p", f"visual_rate_hz:={0.0 if foxglove_port is None else 2.0}",
-                                  "-p", "lockstep:=true", "-p", "publish_clock:=true",
+                                  "-p", "lockstep:=true", "-p", f"control_period_s:={control_period!r}",
+                                  "-p", "publish_clock:=true",
                                   "-p", f"duration_s:={duration!r}",
                                   "-p", f"wait_for_subscribers:={START_GATE!r}"])
         monitor.wait_for_sim_time(duration, nodes, STARTUP_TIMEOUT_S + 5.0 * duration)
