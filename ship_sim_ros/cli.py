@@ -17,6 +17,7 @@ import numpy as np
 
 from .io.cache import default_cache_directory
 from .io.config import ConfigError
+from .physics.common.kinematics import ROLL, YAW
 from .physics.dynamics.rigid_body import SimulationDiverged, SimulationResult
 
 __all__ = ["main", "parse_float_list"]
@@ -145,7 +146,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     }
     if "rudder_angle" in result.signals:
         summary["max_rudder_deg"] = float(np.degrees(np.abs(result.signals["rudder_angle"]).max()))
-        summary["max_heading_error_deg"] = float(np.degrees(np.abs(result.states[:, 5] - scenario.heading).max()))
+        summary["max_heading_error_deg"] = float(np.degrees(np.abs(result.states[:, YAW] - scenario.heading).max()))
     if scenario.sea.kind == "irregular":
         try:
             irregular, spectra = irregular_summary(result, run.equilibrium.z, args.transient_s)
@@ -541,7 +542,7 @@ def _cmd_manoeuvre(args: argparse.Namespace) -> int:
     out["final_speed_mps"] = float(math.hypot(run.result.states[-1, 6], run.result.states[-1, 7]))
     out["steady_speed_mps"] = run.steady_speed
     out["speed_loss_fraction"] = run.speed_loss_fraction
-    out["max_roll_deg"] = float(np.degrees(np.abs(run.result.states[:, 3]).max()))
+    out["max_roll_deg"] = float(np.degrees(np.abs(run.result.states[:, ROLL]).max()))
     drift = run.drift
     if drift is not None:
         def degrees(value: float | None) -> float | None:
@@ -605,7 +606,7 @@ def _cmd_stability(args: argparse.Namespace) -> int:
         raise CliError(f"encounter frequency {omega_e:.2e} rad/s: the waves keep pace with the ship")
     run = build_simulation(scenario)
     result = run.simulation.run(duration)
-    assessment = detect_parametric_roll(result.times, result.states[:, 3], 2.0 * math.pi / omega_e)
+    assessment = detect_parametric_roll(result.times, result.states[:, ROLL], 2.0 * math.pi / omega_e)
     mu = math.degrees(sea.relative_heading) % 360.0
     seas = "head" if abs(mu - 180.0) <= 45.0 else ("following" if min(mu, 360.0 - mu) <= 45.0 else "oblique")
     out = {"scenario": str(scenario.source), "ship": scenario.ship.name, "model": scenario.model,

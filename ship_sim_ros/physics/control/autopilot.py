@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import math
 
-from ..common.kinematics import wrap_angle
+from ..common.kinematics import YAW, YAW_RATE, wrap_angle
 from ..vessel.manoeuvring_data import DEFAULT_MAX_RUDDER_ANGLE
 
 __all__ = ["HeadingAutopilot", "AutopilotController", "control_steps"]
@@ -98,11 +98,12 @@ class HeadingAutopilot:
 class AutopilotController:
     """Closes the loop in a ``Simulation``: at each control instant, the autopilot sets the rudder's command.
 
-    ``target`` is anything with a ``command`` attribute [rad] (a ``RudderForce``). The autopilot sees the
-    REP 103 heading ψ = ``state[5]`` and the body yaw rate r = ``state[11]``. It acts every ``steps_per_command``
-    steps (the steps of t = 0, n h, 2 n h, ...: a sampled controller at the rate 1/(n h)), is advanced by its period
-    n h, and the command holds in between (a zero-order hold, as the steering gear of a ship receives it from an
-    autopilot running at its own rate; the simulator node's lockstep does the same with a controller node).
+    ``target`` is anything with a ``command`` attribute [rad] (a ``RudderForce``). The autopilot sees
+    the REP 103 heading ψ = ``state[YAW]`` and the body yaw rate r = ``state[YAW_RATE]``. It acts every
+    ``steps_per_command`` steps (the steps of t = 0, n h, 2 n h, ...: a sampled controller at the rate 1/(n h)), is
+    advanced by its period n h, and the command holds in between (a zero-order hold, as the steering gear of a ship
+    receives it from an autopilot running at its own rate; the simulator node's lockstep does the same with a
+    controller node).
     """
 
     def __init__(self, autopilot: HeadingAutopilot, target, steps_per_command: int = 1) -> None:
@@ -114,5 +115,5 @@ class AutopilotController:
 
     def before_step(self, state, t: float, dt: float) -> None:
         if round(t / dt) % self.steps_per_command == 0:
-            self.target.command = self.autopilot.command(float(state[5]), float(state[11]),
+            self.target.command = self.autopilot.command(float(state[YAW]), float(state[YAW_RATE]),
                                                          self.steps_per_command * dt)

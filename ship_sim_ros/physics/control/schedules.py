@@ -16,6 +16,7 @@ from collections.abc import Callable
 import numba
 import numpy as np
 
+from ..common.kinematics import SURGE_VELOCITY, SWAY_VELOCITY, YAW, YAW_RATE, X, Y
 from ..manoeuvring.rudder import RudderForce
 
 __all__ = ["RudderSchedule", "ConstantRudder", "constant_rudder", "ZigzagSchedule", "RudderScheduleController",
@@ -115,5 +116,6 @@ class RudderScheduleController:
         self.rudder = rudder
 
     def before_step(self, state: np.ndarray, t: float, dt: float) -> None:
-        planar = np.array([state[0], state[1], state[5], state[6], state[7], state[11]])
+        planar = np.array([state[X], state[Y], state[YAW], state[SURGE_VELOCITY], state[SWAY_VELOCITY],
+                           state[YAW_RATE]])
         self.rudder.command = self.schedule(t, planar)
