@@ -33,7 +33,7 @@ setup(
     install_requires=["numpy>=1.24", "scipy>=1.10", "pyyaml>=6.0", "mcap>=1.1", "zstandard>=0.20", "numba>=0.59"],
     extras_require={"analysis": ["dask>=2024.1", "distributed>=2024.1", "tqdm>=4.60", "matplotlib>=3.7"],
                     "bem": ["capytaine>=3.0,<4", "xarray>=2023.1", "netCDF4>=1.6", "tqdm>=4.60"],
-                    "test": ["pytest>=7", "rosbags>=0.10", "shipmmg>=0.0.11"]},
+                    "test": ["pytest>=7", "pytest-xdist>=3.5", "rosbags>=0.10", "shipmmg>=0.0.11"]},
     zip_safe=True,
     maintainer="ship_sim_ros developers",
     maintainer_email="ship-sim-ros@example.org",

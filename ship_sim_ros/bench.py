@@ -14,8 +14,10 @@ repetitions where it is short:
   :func:`turning_circle_against_shipmmg`), timed warm; the first call, which compiles or loads numba's cache, is
   reported apart;
 * (d) start-up, from a fresh ``python`` process to the first step of the default scenario, with the strip-theory
-  cache cold (an empty ``$SHIP_SIM_CACHE``) and warm, both with numba's compiled kernels cached; and once with
-  both caches empty (``$NUMBA_CACHE_DIR`` too: the first start after an install, which compiles every kernel).
+  cache cold (an empty ``$SHIP_SIM_CACHE``) and warm, both with numba's compiled kernels cached; once with
+  both caches empty (``$NUMBA_CACHE_DIR`` too: a start that compiles every kernel it reaches); and the
+  installation's ``ship-sim compile`` (:mod:`ship_sim_ros.precompile`) into empty caches, timed, with the first
+  start after it.
 
 The simulator node's jitter at 100 Hz is measured by ``benchmarks/bench_simulator_jitter.py`` (it needs DDS).
 """
@@ -157,17 +159,42 @@ _STARTUP = ("import time, sys; t0 = float(sys.argv[1]); "
 
 def startup_time() -> dict[str, float]:
     """Case (d): seconds from launching ``python`` to the first step: strip-theory cache cold and warm (numba's
-    cache warm), and both caches cold."""
+    cache warm), and both caches cold (``numba_cold``: every kernel compiled at the start); then the installation's
+    ``ship-sim compile`` into empty caches (``install_compile_s``, on every CPU this process may use) and the first
+    start after it (``after_install_s``)."""
     out = {}
-    with tempfile.TemporaryDirectory() as cache, tempfile.TemporaryDirectory() as numba_cache:
+    with tempfile.TemporaryDirectory() as cache, tempfile.TemporaryDirectory() as numba_cache, \
+            tempfile.TemporaryDirectory() as installed:
+        after_install = {"SHIP_SIM_CACHE": os.path.join(installed, "cache"),
+                         "NUMBA_CACHE_DIR": os.path.join(installed, "numba")}
         runs = (("cold", {"SHIP_SIM_CACHE": cache}), ("warm", {"SHIP_SIM_CACHE": cache}),
                 ("numba_cold", {"SHIP_SIM_CACHE": os.path.join(cache, "fresh"), "NUMBA_CACHE_DIR": numba_cache}))
         for label, variables in runs:
-            start = time.time()
-            result = subprocess.run([sys.executable, "-c", _STARTUP, repr(start)], capture_output=True, text=True,
-                                    env=dict(os.environ, **variables), check=True)
-            out[f"{label}_s"] = float(result.stdout.strip().splitlines()[-1])
+            out[f"{label}_s"] = _seconds_to_first_step(variables)
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "ship_sim_ros.cli", "compile", "--quiet"], capture_output=True,
+                       env=dict(os.environ, **after_install), check=True, preexec_fn=_all_cores)
+        out["install_compile_s"] = time.perf_counter() - start
+        out["after_install_s"] = _seconds_to_first_step(after_install)
     return out
+
+
+def _seconds_to_first_step(variables: dict[str, str]) -> float:
+    """Seconds from launching ``python`` (with ``variables`` in its environment) to the default scenario's first
+    step."""
+    start = time.time()
+    result = subprocess.run([sys.executable, "-c", _STARTUP, repr(start)], capture_output=True, text=True,
+                            env=dict(os.environ, **variables), check=True)
+    return float(result.stdout.strip().splitlines()[-1])
+
+
+def _all_cores() -> None:
+    """Undo :func:`pin_to_one_core` in a child: an installation's compile step runs on every CPU."""
+    if hasattr(os, "sched_setaffinity"):
+        try:
+            os.sched_setaffinity(0, range(os.cpu_count() or 1))
+        except OSError:  # some CPUs are not this container's: keep the one core
+            pass
 
 
 def pin_to_one_core() -> int | None:

@@ -641,6 +641,19 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_compile(args: argparse.Namespace) -> int:
+    from .precompile import compile_kernels
+
+    if args.workers is not None and args.workers < 1:
+        raise CliError(f"--workers: expected an integer >= 1, found {args.workers}")
+    times = compile_kernels(args.workers, progress=not args.json and not args.quiet)
+    if args.json:
+        print(json.dumps(times, indent=2))
+    elif not args.quiet:
+        print(f"compiled numba's kernels for {len(times) - 1} code paths in {times['total_s']:.1f} s")
+    return 0
+
+
 def _cmd_validate(args: argparse.Namespace) -> int:
     from .analysis.campaign import campaign_options
     from .analysis.validation import run_validation
@@ -893,6 +906,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true", help="short runs (a smoke test, not a measurement)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(handler=_cmd_bench)
+
+    p = sub.add_parser("compile", help="compile numba's kernels now (run once after installing), not at the first "
+                                       "start: a few steps of every scenario, model and sea")
+    p.add_argument("--workers", type=int, default=None, help="processes (default: the CPUs available)")
+    p.add_argument("--quiet", action="store_true", help="print nothing")
+    p.add_argument("--json", action="store_true", help="print each code path's seconds as JSON")
+    p.set_defaults(handler=_cmd_compile)
 
     p = sub.add_parser("validate", help="the thesis's validation campaign (SSPA 2733, box barge) and its report")
     p.add_argument("--out", default="validation", help="output directory (CSV, PNG, report.md)")

@@ -1,6 +1,7 @@
 """Shared fixtures: the package's ship files, loaded once per session."""
 
 import math
+import os
 from pathlib import Path
 
 import pytest
@@ -8,6 +9,12 @@ import pytest
 from ship_sim_ros.io.ship_file import load_ship
 
 CONFIG = Path(__file__).resolve().parent.parent / "config"
+
+
+def pytest_xdist_auto_num_workers(config) -> int:
+    """``-n auto`` (setup.cfg): one worker per CPU this process may use (its affinity, which a container or
+    ``taskset`` narrows), where pytest-xdist's own count is the machine's physical cores."""
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 
 @pytest.fixture(scope="session")

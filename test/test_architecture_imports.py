@@ -8,7 +8,8 @@ PACKAGE = Path(__file__).resolve().parents[1] / "ship_sim_ros"
 LAYERS = {  # a module may import its own layer and those below it (a smaller number)
     "physics.common": 0, "physics.sea": 1, "physics.geometry": 2, "physics.vessel": 3, "physics.hydrodynamics": 4,
     "physics.roll_damping": 5, "physics.manoeuvring": 5, "physics.control": 6, "physics.dynamics": 7,
-    "io": 8, "analysis": 9, "recording": 9, "runtime": 9, "nodes": 10, "launch": 11, "bench": 11, "cli": 12,
+    "io": 8, "analysis": 9, "recording": 9, "runtime": 9, "nodes": 10, "launch": 11, "bench": 11, "precompile": 11,
+    "cli": 12,
 }
 """Folders of one rank (roll_damping and manoeuvring; analysis, recording and runtime) do not import each other."""
 
