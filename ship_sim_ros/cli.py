@@ -646,11 +646,12 @@ def _cmd_compile(args: argparse.Namespace) -> int:
 
     if args.workers is not None and args.workers < 1:
         raise CliError(f"--workers: expected an integer >= 1, found {args.workers}")
-    times = compile_kernels(args.workers, progress=not args.json and not args.quiet)
+    times = compile_kernels(args.workers, progress=args.progress and not args.json)
     if args.json:
         print(json.dumps(times, indent=2))
     elif not args.quiet:
-        print(f"compiled numba's kernels for {len(times) - 1} code paths in {times['total_s']:.1f} s")
+        print(f"ship-sim compile: numba's kernels of {len(times) - 1} code paths compiled or found cached in "
+              f"{times['total_s']:.1f} s")
     return 0
 
 
@@ -911,6 +912,7 @@ def build_parser() -> argparse.ArgumentParser:
                                        "start: a few steps of every scenario, model and sea")
     p.add_argument("--workers", type=int, default=None, help="processes (default: the CPUs available)")
     p.add_argument("--quiet", action="store_true", help="print nothing")
+    p.add_argument("--progress", action="store_true", help="print each code path's seconds as it ends")
     p.add_argument("--json", action="store_true", help="print each code path's seconds as JSON")
     p.set_defaults(handler=_cmd_compile)
 

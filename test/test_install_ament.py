@@ -97,3 +97,22 @@ def test_the_installed_simulator_runs_from_its_prefix(installed, tmp_path):
     module, config = where.stdout.split()
     assert Path(module) == _site_packages(installed) / PACKAGE / "__init__.py"
     assert Path(config) == installed / "share" / PACKAGE / "config"
+
+
+def test_the_installed_compile_step_runs_the_installed_scenarios(installed, tmp_path):
+    """``ros2 run ship_sim_ros ship-sim compile`` (the step after a colcon build that compiles numba's kernels,
+    beside the installed sources) is there, and its code paths are the installed scenario files."""
+    env = _environment(installed, reserve_domain_id())
+    ship_sim = installed / "lib" / PACKAGE / "ship-sim"
+    result = subprocess.run([str(ship_sim), "compile", "--workers", "0"], cwd=tmp_path, env=env,
+                            stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=60)
+    line = assert_one_line_error(result.returncode, result.stderr, "ship-sim")
+    assert line == "ship-sim: error: --workers: expected an integer >= 1, found 0"
+    interpreter = ship_sim.read_text().splitlines()[0].removeprefix("#!")
+    cases = subprocess.run([interpreter, "-c", "from ship_sim_ros.precompile import compile_cases; "
+                            "print('\\n'.join(sorted({str(case.scenario) for case in compile_cases()})))"],
+                           cwd=tmp_path, env=env, stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                           timeout=60)
+    assert cases.returncode == 0, cases.stderr
+    scenarios = installed / "share" / PACKAGE / "config" / "scenarios"
+    assert cases.stdout.split() == sorted(str(path) for path in scenarios.glob("*.yaml"))
