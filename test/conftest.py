@@ -46,11 +46,14 @@ BOX_BARGE_PANEL_HEADINGS = {"head": math.pi, "bow_quartering": 0.75 * math.pi, "
 @pytest.fixture(scope="session")
 def box_barge_panel(box_barge):
     """One Capytaine run of the box barge's hull (1,224 panels) at BOX_BARGE_PANEL_OMEGA and the three headings,
-    shared by the tests that compare strip theory with it (skipped without the bem extra)."""
+    shared by the tests that compare strip theory with it (skipped without the bem extra). Cached in
+    $SHIP_SIM_CACHE, like the strip-theory tables: the other worker of a parallel run (pytest-xdist) reads it."""
     pytest.importorskip("capytaine")
+    from ship_sim_ros.io.cache import default_cache_directory
     from ship_sim_ros.physics.hydrodynamics.panel_method import PanelMethodSettings, panel_method_coefficients
     from ship_sim_ros.physics.vessel.hydrostatics import HydrostaticModel
 
     eq = HydrostaticModel(box_barge).equilibrium()
     return panel_method_coefficients(box_barge, BOX_BARGE_PANEL_OMEGA, list(BOX_BARGE_PANEL_HEADINGS.values()),
-                                     equilibrium=eq, settings=PanelMethodSettings(infinite_frequency=False))
+                                     equilibrium=eq, settings=PanelMethodSettings(infinite_frequency=False),
+                                     cache_dir=default_cache_directory())
