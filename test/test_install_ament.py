@@ -53,6 +53,21 @@ def _environment(prefix: Path, domain_id: int) -> dict[str, str]:
     return env
 
 
+def _error_and_printed(folder: Path, env: dict[str, str], executable: Path, bad_args: list[str],
+                       code: str) -> tuple[str, str]:
+    """The one-line error of the installed ``executable`` run with ``bad_args`` in ``folder``, and what ``code``
+    prints in the interpreter of its #! line."""
+    def run(*command: str) -> subprocess.CompletedProcess:
+        return subprocess.run(list(command), cwd=folder, env=env, stdin=subprocess.DEVNULL, capture_output=True,
+                              text=True, timeout=60)
+
+    result = run(str(executable), *bad_args)
+    line = assert_one_line_error(result.returncode, result.stderr, executable.name)
+    printed = run(executable.read_text().splitlines()[0].removeprefix("#!"), "-c", code)
+    assert printed.returncode == 0, printed.stderr
+    return line, printed.stdout
+
+
 def test_the_install_has_the_ament_layout(installed):
     assert (installed / "share" / "ament_index" / "resource_index" / "packages" / PACKAGE).is_file()
     assert (installed / "share" / PACKAGE / "package.xml").read_text() == (ROOT / "package.xml").read_text()
@@ -82,19 +97,12 @@ def test_the_installed_simulator_runs_from_its_prefix(installed, tmp_path):
     """Started as ``ros2 run ship_sim_ros simulator`` would start it, from a folder outside the source tree: a bad
     parameter gives the one-line error and status 2; the code and the config it uses are the installed ones."""
     env = _environment(installed, reserve_domain_id())
-    simulator = installed / "lib" / PACKAGE / "simulator"
-    result = subprocess.run([str(simulator), "--ros-args", "-p", "mode:=warp"], cwd=tmp_path, env=env,
-                            stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=60)
-    line = assert_one_line_error(result.returncode, result.stderr, "simulator")
-    assert line == "simulator: error: parameter 'mode': expected one of realtime, fast, rtf, got 'warp'"
     # The executable's interpreter imports the installed package and finds config/ through the ament index.
-    interpreter = simulator.read_text().splitlines()[0].removeprefix("#!")
-    where = subprocess.run([interpreter, "-c", "import ship_sim_ros, ship_sim_ros.io.config as c; "
-                            "print(ship_sim_ros.__file__); print(c.package_config_dir())"],
-                           cwd=tmp_path, env=env, stdin=subprocess.DEVNULL, capture_output=True, text=True,
-                           timeout=60)
-    assert where.returncode == 0, where.stderr
-    module, config = where.stdout.split()
+    line, where = _error_and_printed(tmp_path, env, installed / "lib" / PACKAGE / "simulator",
+                                     ["--ros-args", "-p", "mode:=warp"], "import ship_sim_ros, ship_sim_ros.io.config "
+                                     "as c; print(ship_sim_ros.__file__); print(c.package_config_dir())")
+    assert line == "simulator: error: parameter 'mode': expected one of realtime, fast, rtf, got 'warp'"
+    module, config = where.split()
     assert Path(module) == _site_packages(installed) / PACKAGE / "__init__.py"
     assert Path(config) == installed / "share" / PACKAGE / "config"
 
@@ -103,16 +111,9 @@ def test_the_installed_compile_step_runs_the_installed_scenarios(installed, tmp_
     """``ros2 run ship_sim_ros ship-sim compile`` (the step after a colcon build that compiles numba's kernels,
     beside the installed sources) is there, and its code paths are the installed scenario files."""
     env = _environment(installed, reserve_domain_id())
-    ship_sim = installed / "lib" / PACKAGE / "ship-sim"
-    result = subprocess.run([str(ship_sim), "compile", "--workers", "0"], cwd=tmp_path, env=env,
-                            stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=60)
-    line = assert_one_line_error(result.returncode, result.stderr, "ship-sim")
+    line, cases = _error_and_printed(tmp_path, env, installed / "lib" / PACKAGE / "ship-sim",
+                                     ["compile", "--workers", "0"], "from ship_sim_ros.precompile import compile_"
+                                     "cases as c; print('\\n'.join(sorted({str(case.scenario) for case in c()})))")
     assert line == "ship-sim: error: --workers: expected an integer >= 1, found 0"
-    interpreter = ship_sim.read_text().splitlines()[0].removeprefix("#!")
-    cases = subprocess.run([interpreter, "-c", "from ship_sim_ros.precompile import compile_cases; "
-                            "print('\\n'.join(sorted({str(case.scenario) for case in compile_cases()})))"],
-                           cwd=tmp_path, env=env, stdin=subprocess.DEVNULL, capture_output=True, text=True,
-                           timeout=60)
-    assert cases.returncode == 0, cases.stderr
     scenarios = installed / "share" / PACKAGE / "config" / "scenarios"
-    assert cases.stdout.split() == sorted(str(path) for path in scenarios.glob("*.yaml"))
+    assert cases.split() == sorted(str(path) for path in scenarios.glob("*.yaml"))
