@@ -1,6 +1,7 @@
 """Shared fixtures: the package's ship files, loaded once per session."""
 
 import math
+import os
 from pathlib import Path
 
 import pytest
@@ -8,6 +9,12 @@ import pytest
 from ship_sim_ros.io.ship_file import load_ship
 
 CONFIG = Path(__file__).resolve().parent.parent / "config"
+
+
+def pytest_xdist_auto_num_workers(config) -> int:
+    """``-n auto`` (setup.cfg): one worker per CPU this process may use (its affinity, which a container or
+    ``taskset`` narrows), where pytest-xdist's own count is the machine's physical cores."""
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 
 @pytest.fixture(scope="session")
@@ -39,11 +46,14 @@ BOX_BARGE_PANEL_HEADINGS = {"head": math.pi, "bow_quartering": 0.75 * math.pi, "
 @pytest.fixture(scope="session")
 def box_barge_panel(box_barge):
     """One Capytaine run of the box barge's hull (1,224 panels) at BOX_BARGE_PANEL_OMEGA and the three headings,
-    shared by the tests that compare strip theory with it (skipped without the bem extra)."""
+    shared by the tests that compare strip theory with it (skipped without the bem extra). Cached in
+    $SHIP_SIM_CACHE, like the strip-theory tables: the other worker of a parallel run (pytest-xdist) reads it."""
     pytest.importorskip("capytaine")
+    from ship_sim_ros.io.cache import default_cache_directory
     from ship_sim_ros.physics.hydrodynamics.panel_method import PanelMethodSettings, panel_method_coefficients
     from ship_sim_ros.physics.vessel.hydrostatics import HydrostaticModel
 
     eq = HydrostaticModel(box_barge).equilibrium()
     return panel_method_coefficients(box_barge, BOX_BARGE_PANEL_OMEGA, list(BOX_BARGE_PANEL_HEADINGS.values()),
-                                     equilibrium=eq, settings=PanelMethodSettings(infinite_frequency=False))
+                                     equilibrium=eq, settings=PanelMethodSettings(infinite_frequency=False),
+                                     cache_dir=default_cache_directory())
