@@ -223,6 +223,7 @@ def test_use_sim_time_stamps_messages_with_the_ros_clock(tmp_path):
                  "the recorder to subscribe to /clock and /probe/value", recorder)
         node.create_timer(0.01, tick)
         wait_for(lambda: len(ticks) >= 10, 10, "ten clock ticks")
+        all_acked(clock)  # the recorder holds a clock before the values come (a loaded machine delays it)
         for i in range(20):
             value.publish(Float64(data=float(i)))
         all_acked(value)

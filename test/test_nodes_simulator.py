@@ -207,12 +207,13 @@ RCL_ERROR = re.compile(r"^\[ERROR\] \[[\d.]+\] \[rcl\]: ")
 DIVERGING_SIMULATOR = """
 import sys
 import numpy as np
+from ship_sim_ros.physics.dynamics import compiled_step  # noqa: F401  (records the kernels' force methods first)
 from ship_sim_ros.physics.dynamics import rigid_body as dynamics
-derivative = dynamics.ShipDynamics.derivative
-def diverging(self, state, t, total_force=None):  # NaN accelerations from t = 0.5 s on: an unstable model
-    out = derivative(self, state, t, total_force)
+weight = dynamics.Gravity.force
+def diverging(self, state, t):  # a NaN load from t = 0.5 s on: an unstable model (patched: the step calls it)
+    out = weight(self, state, t)
     return out * np.nan if t > 0.505 else out
-dynamics.ShipDynamics.derivative = diverging
+dynamics.Gravity.force = diverging
 from ship_sim_ros.nodes.simulator import main
 sys.exit(main())
 """
