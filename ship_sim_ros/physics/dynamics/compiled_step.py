@@ -103,10 +103,26 @@ def _transfers_current(data: tuple, state: np.ndarray) -> bool:
     return transfer_is_current(state[YAW], state[SURGE_VELOCITY], data[-4], data[-3], data[-2], data[-1])
 
 
+# The row stores below are loops, not slice assignments or array expressions: each of those instantiates numba's
+# broadcasting and shape-error code, which made this kernel's first compilation tens of seconds longer.
+@numba.njit(cache=True)
+def _store(loads: np.ndarray, row: int, load: np.ndarray) -> None:
+    """``loads[row] = load`` for a 6-vector."""
+    for j in range(6):
+        loads[row, j] = load[j]
+
+
+@numba.njit(cache=True)
+def _clear(loads: np.ndarray, row: int) -> None:
+    """``loads[row] = 0``."""
+    for j in range(6):
+        loads[row, j] = 0.0
+
+
 @numba.njit(cache=True)
 def _planar(loads: np.ndarray, row: int, load: tuple) -> None:
     """``[X, Y, 0, K, 0, N]`` of a manoeuvring force's ``(X, Y, K, N)`` into ``loads[row]`` (as ``planar_load``)."""
-    loads[row] = 0.0
+    _clear(loads, row)
     loads[row, 0], loads[row, 1], loads[row, 3], loads[row, 5] = load
 
 
@@ -129,10 +145,9 @@ def rk4_step(state: np.ndarray, t: float, h: float, first_stage: int, python_rea
     mass, inertia, free, free_inverse = equation
     has_python = python_rows.any()
     for stage in range(first_stage, 4):
-        if stage == 0:
-            stage_state[:] = state
-        else:
-            stage_state[:] = _axpy(_STAGE_FRACTIONS[stage] * h, slopes[stage - 1], state)
+        fraction = _STAGE_FRACTIONS[stage] * h
+        for i in range(STATE_SIZE):
+            stage_state[i] = state[i] if stage == 0 else _axpy(fraction, slopes[stage - 1, i], state[i])
         resumed = python_ready and stage == first_stage
         if not resumed and (has_python or not _transfers_current(diffraction, stage_state)
                             or not _transfers_current(drift, stage_state)):
@@ -145,25 +160,27 @@ def rk4_step(state: np.ndarray, t: float, h: float, first_stage: int, python_rea
             rotation = rotation_matrix(stage_state[ROLL], stage_state[PITCH], stage_state[YAW])
             wave, vertices, radius, rho_g, kernel_data = froude_krylov
             position = stage_state[X:Z + 1]
-            loads[row] = _froude_krylov_load(wave, vertices, radius, rotation, position, t_stage, rho_g, kernel_data)
+            _store(loads, row, _froude_krylov_load(wave, vertices, radius, rotation, position, t_stage, rho_g,
+                                                   kernel_data))
         row = rows[_GRAVITY]
         if row >= 0:
-            loads[row] = gravity_load(stage_state, weight)
+            _store(loads, row, gravity_load(stage_state, weight))
         row = rows[_MEMORY]
         if row >= 0:
             offsets, matrices, forward_speed, pitch, filter_state, velocities, filters, corner = memory
             transition, gain = filters[memory_stage]
-            loads[row] = _memory_body_load(stage_state, offsets[memory_stage], matrices[memory_stage], forward_speed,
-                                           pitch, filter_state, velocities, transition, gain, corner)
+            _store(loads, row, _memory_body_load(stage_state, offsets[memory_stage], matrices[memory_stage],
+                                                 forward_speed, pitch, filter_state, velocities, transition, gain,
+                                                 corner))
         row = rows[_DIFFRACTION]
         if row >= 0:
             if diffraction[0].size:
-                loads[row] = _component_sum(*diffraction[:6], stage_state[X], stage_state[Y], t_stage)
+                _store(loads, row, _component_sum(*diffraction[:6], stage_state[X], stage_state[Y], t_stage))
             else:
-                loads[row] = 0.0
+                _clear(loads, row)
         row = rows[_ROLL]
         if row >= 0:
-            loads[row] = 0.0
+            _clear(loads, row)
             loads[row, ROLL] = roll_damping_moment(stage_state, t_stage, *roll)
         u, v, r = stage_state[SURGE_VELOCITY], stage_state[SWAY_VELOCITY], stage_state[YAW_RATE]
         row = rows[_HULL]
@@ -177,25 +194,28 @@ def rk4_step(state: np.ndarray, t: float, h: float, first_stage: int, python_rea
         if row >= 0:
             x_g, length, arguments = propeller
             surge, pitch_moment, yaw_moment = propeller_force_kernel(u, v, r, x_g, length, *arguments)
-            loads[row] = 0.0
+            _clear(loads, row)
             loads[row, 0], loads[row, 4], loads[row, 5] = surge, pitch_moment, yaw_moment
         row = rows[_DRIFT]
         if row >= 0:
             if drift[0].size:
-                loads[row] = drift_body_load(*drift[:6], stage_state, t_stage)
+                _store(loads, row, drift_body_load(*drift[:6], stage_state, t_stage))
             else:
-                loads[row] = 0.0
+                _clear(loads, row)
         total = np.zeros(6)
         for row in range(loads.shape[0]):
-            total += loads[row]
-        if stage == 0:
-            start_loads[:] = loads
+            for j in range(6):
+                total[j] += loads[row, j]
+                if stage == 0:
+                    start_loads[row, j] = loads[row, j]
         slope = _state_derivative(stage_state, total, mass, inertia, free, free_inverse)
         # A sum is non-finite when any term is (or when it overflows, which is divergence too).
         if stage < 3 and not math.isfinite(slope.sum()):
             return _DIVERGED + stage
-        slopes[stage] = slope
-    new_state[:] = rk4_combine(state, h, slopes[0], slopes[1], slopes[2], slopes[3])
+        for i in range(STATE_SIZE):
+            slopes[stage, i] = slope[i]
+    for i in range(STATE_SIZE):
+        new_state[i] = rk4_combine(state[i], h, slopes[0, i], slopes[1, i], slopes[2, i], slopes[3, i])
     return STEP_DONE
 
 

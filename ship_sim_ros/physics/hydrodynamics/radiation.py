@@ -294,7 +294,8 @@ def _memory_body_load(state: np.ndarray, offset: np.ndarray, matrix: np.ndarray,
     rotation = rotation_matrix(state[ROLL], state[PITCH], state[YAW])
     row = np.empty(3 * _CHANNELS)
     velocities = _seakeeping_velocities(state, rotation, forward_speed, equilibrium_pitch)
-    row[:_CHANNELS] = velocities
+    for c in range(_CHANNELS):  # a loop: a slice assignment compiles numba's shape-error machinery (seconds)
+        row[c] = velocities[c]
     scratch = np.empty((_CHANNELS, 2))
     _wave_frequency_step(filter_state, previous, velocities, transition, gain, corner, scratch, row)
     local = np.empty(5)
@@ -304,10 +305,10 @@ def _memory_body_load(state: np.ndarray, offset: np.ndarray, matrix: np.ndarray,
             acc += matrix[i, j] * row[j]
         local[i] = -acc
     psi = state[YAW]
-    world = np.array([-math.sin(psi) * local[0], math.cos(psi) * local[0], local[1]])
+    world_x, world_y, world_z = -math.sin(psi) * local[0], math.cos(psi) * local[0], local[1]
     out = np.empty(6)
     for i in range(3):
-        out[i] = rotation[0, i] * world[0] + rotation[1, i] * world[1] + rotation[2, i] * world[2]
+        out[i] = rotation[0, i] * world_x + rotation[1, i] * world_y + rotation[2, i] * world_z
     out[3], out[4], out[5] = local[2], local[3], local[4]
     return out
 
