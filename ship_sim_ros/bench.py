@@ -10,7 +10,7 @@ repetitions where it is short:
 * (c) the KVLCC2 35° turning circle in calm water with the 3-DOF MMG model, ours against the ``shipmmg`` package
   solving the same model with the same parameters in this process (``x_G = 0`` and the exponential wake, where the
   two models coincide, see test_manoeuvring_mmg.py): the time ratio and the largest distance between the two
-  midship tracks, over L. Ours is the compiled (numba) fixed-step RK4 at dt 0.1 s (why that step: see
+  midship tracks, over L. Ours is the compiled (numba) fixed-step RK4 at dt 0.2 s (why that step: see
   :func:`turning_circle_against_shipmmg`), timed warm; the first call, which compiles or loads numba's cache, is
   reported apart;
 * (d) start-up, from a fresh ``python`` process to the first step of the default scenario, with the strip-theory
@@ -92,26 +92,32 @@ def shipmmg_parameters(shipmmg_3dof, model, x_g: float, breadth: float):
     return basic, manoeuvring
 
 
-def turning_circle_against_shipmmg(duration: float = 80.0, dt: float = 0.1, repeats: int = 3) -> dict[str, float]:
+SHIPMMG_OUTPUT_STEP = 0.1
+"""The output grid [s] that shipmmg is asked for (its adaptive RK45 picks its own steps), whatever our step."""
+
+
+def turning_circle_against_shipmmg(duration: float = 80.0, dt: float = 0.2, repeats: int = 3) -> dict[str, float]:
     """Case (c): our 3-DOF MMG KVLCC2 35° turn against shipmmg's, same model and parameters, same process.
 
     Ours is :func:`~ship_sim_ros.analysis.manoeuvres.simulate_mmg_3dof`, whose RK4 loop and force kernels are
     compiled with numba (per-call Python overhead dominated it before: about 33 µs per derivative evaluation).
     shipmmg uses scipy's adaptive RK45 at its default tolerances.
 
-    **Time step.** The default step is 0.1 s, not the 0.05 s of the 5/6-DOF cases. The compiled loop costs about
-    0.6 µs per RK4 step here (four derivative evaluations of some ten transcendental functions each), so at 0.05 s
-    (1600 steps) ours took about 1.0 ms against shipmmg's 3.5-4.5 ms (3.4-4.5×), short of the 5× target; at
-    0.1 s (800 steps) it takes about 0.55 ms (6.3-7.4×; at 0.2 s 0.28 ms, about 12×). The step costs no accuracy
-    that matters: L/U = 7 m / 1.18 m/s ≈ 5.9 s, i.e. 59 steps per L/U, and against our own run at 0.005 s the
-    0.1 s track differs by 2e-10 L (1e-11 L at 0.05 s, 3e-9 L at 0.2 s), while the difference to shipmmg,
-    5.7e-4 L at either step, is set by shipmmg's default RK45 tolerances. ``dt=0.05`` reproduces the earlier
-    setting.
+    **Time step.** The step is chosen by the accuracy the comparison asks for (the same track within 0.1 % L), not
+    by the 0.05 s of the 5/6-DOF cases: L/U = 7 m / 1.18 m/s ≈ 5.9 s, so 0.2 s is 30 steps per L/U, and the case
+    measures its own discretisation error, ``step_error_per_L``, the largest distance between the track at ``dt``
+    and at ``dt/10`` (3e-9 L at 0.2 s, 2e-10 L at 0.1 s), four orders below the 5.7e-4 L by which shipmmg's default
+    RK45 tolerances set its track apart (``max_track_difference_per_L``, at our sample times from shipmmg's dense
+    solution). The compiled loop costs about 0.6 µs per RK4 step (four derivative evaluations of some ten
+    transcendental functions each): 800 steps at 0.1 s, the step of the earlier benches (``dt=0.1`` reproduces it,
+    about 7-8× faster than shipmmg), take about 0.55 ms; 400 steps at 0.2 s about 0.3 ms. shipmmg is asked for its
+    solution on the same 0.1 s grid (:data:`SHIPMMG_OUTPUT_STEP`) whatever our step, so its time is the earlier
+    benches'.
 
     Returned: ``ours_s`` (best warm run); ``ours_first_call_s`` (the first run in this process, which includes
     numba's compilation of the kernels on a cold cache, about 1.1 s, or their loading from numba's on-disk cache,
     about 7 ms; less when an earlier case of this process already loaded some of them); ``shipmmg_s``;
-    ``speed_ratio`` (shipmmg / ours, warm); ``max_track_difference_per_L``; ``dt_s``.
+    ``speed_ratio`` (shipmmg / ours, warm); ``max_track_difference_per_L``; ``step_error_per_L``; ``dt_s``.
     """
     from .analysis.manoeuvres import MMGManoeuvringModel, simulate_mmg_3dof
     from .io.config import package_config_dir
@@ -136,19 +142,22 @@ def turning_circle_against_shipmmg(duration: float = 80.0, dt: float = 0.1, repe
         ours = simulate_mmg_3dof(model, constant_rudder(delta), duration, dt)
         ours_time = min(ours_time, time.perf_counter() - start)
     basic, manoeuvring = shipmmg_parameters(shipmmg_3dof, model, 0.0, ship.reference.get("breadth_m", ship.breadth))
-    times = np.arange(0.0, duration + 0.5 * dt, dt)
+    times = np.arange(0.0, duration + 0.5 * SHIPMMG_OUTPUT_STEP, SHIPMMG_OUTPUT_STEP)
     for _ in range(repeats):
         start = time.perf_counter()
         sol = shipmmg_3dof.simulate_mmg_3dof(basic, manoeuvring, times, np.full(times.size, delta),
                                              np.full(times.size, model.propeller_revolutions),
                                              u0=model.approach_speed, ρ=model.rho)
         theirs_time = min(theirs_time, time.perf_counter() - start)
-    theirs = sol.sol(times)
+    theirs = sol.sol(ours.times)
     x_mid, y_mid = ours.positions_of(0.0)
-    gap = np.hypot(np.interp(times, ours.times, x_mid) - theirs[3], np.interp(times, ours.times, y_mid) + theirs[4])
+    gap = np.hypot(x_mid - theirs[3], y_mid + theirs[4])
+    fine = simulate_mmg_3dof(model, constant_rudder(delta), duration, dt / 10.0)
+    x_fine, y_fine = fine.positions_of(0.0)
+    step_error = np.hypot(x_mid - x_fine[::10], y_mid - y_fine[::10])
     return {"ours_s": ours_time, "ours_first_call_s": first_call, "shipmmg_s": theirs_time,
             "speed_ratio": theirs_time / ours_time, "max_track_difference_per_L": float(np.max(gap)) / model.length,
-            "dt_s": float(dt)}
+            "step_error_per_L": float(np.max(step_error)) / model.length, "dt_s": float(dt)}
 
 
 _STARTUP = ("import time, sys; t0 = float(sys.argv[1]); "

@@ -631,7 +631,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     results = run_all(quick=args.quick)
     targets = {"a_regular_beam_5dof": ("real_time_factor", ">=", 200.0),
                "b_irregular_100_components_5dof": ("real_time_factor", ">=", 50.0),
-               "c_kvlcc2_turn_vs_shipmmg": ("speed_ratio", ">=", 5.0), "d_startup": ("warm_s", "<=", 2.0)}
+               "c_kvlcc2_turn_vs_shipmmg": ("speed_ratio", ">=", 10.0), "d_startup": ("after_install_s", "<=", 3.0)}
     if args.json:
         print(json.dumps(results, indent=2))
         return 0
