@@ -21,13 +21,20 @@ HEADINGS = BOX_BARGE_PANEL_HEADINGS
 STRIP_GRID = np.linspace(0.1, 2.5, 25)  # 0.1 rad/s apart: the test frequencies are grid points
 
 
-@pytest.fixture(scope="session")
-def barge_case(box_barge, box_barge_panel):
-    """The box barge with close-fit sections (its sharp bilge), its strip theory, linear Froude-Krylov loads and
-    the session's Capytaine run of its hull (zero speed, deep water) at the test frequencies and headings."""
+@pytest.fixture(scope="module")
+def close_fit_barge(box_barge):
+    """The box barge with close-fit sections (its sharp bilge), its equilibrium and its strip theory on STRIP_GRID:
+    one solution for the panel-method and the converged-roll comparisons."""
     ship = dataclasses.replace(box_barge, section_mapping="close_fit")
     eq = HydrostaticModel(ship).equilibrium()
-    strip = StripTheory(ship, omega=STRIP_GRID, equilibrium=eq)
+    return ship, eq, StripTheory(ship, omega=STRIP_GRID, equilibrium=eq)
+
+
+@pytest.fixture(scope="module")
+def barge_case(close_fit_barge, box_barge_panel):
+    """The close-fit box barge, its strip theory, linear Froude-Krylov loads and the session's Capytaine run of its
+    hull (zero speed, deep water) at the test frequencies and headings."""
+    ship, eq, strip = close_fit_barge
     rows = [int(np.argmin(np.abs(box_barge_panel.omega - w))) for w in OMEGA_3D]
     np.testing.assert_allclose(box_barge_panel.omega[rows], OMEGA_3D)
     np.testing.assert_allclose(box_barge_panel.headings, list(HEADINGS.values()))
@@ -98,7 +105,7 @@ CONVERGED_BEAM_SEA = Path(__file__).parent / "data" / "box_barge_capytaine_beam_
 
 
 @pytest.fixture(scope="module")
-def converged_roll(box_barge):
+def converged_roll(close_fit_barge):
     """(ω, our Froude-Krylov roll moment, the 3D run's Froude-Krylov and diffraction roll moments, and our
     diffraction roll moment by form), per unit wave amplitude, close-fit sections, beam seas."""
     with open(CONVERGED_BEAM_SEA) as handle:
@@ -106,9 +113,7 @@ def converged_roll(box_barge):
     omega = np.array([float(row["omega_rad_s"]) for row in rows])
     reference = {key: np.array([complex(float(row[f"{key}_re"]), float(row[f"{key}_im"])) for row in rows])
                  for key in ("FK4", "D4")}
-    ship = dataclasses.replace(box_barge, section_mapping="close_fit")
-    eq = HydrostaticModel(ship).equilibrium()
-    strip = StripTheory(ship, omega=STRIP_GRID, equilibrium=eq)
+    ship, eq, strip = close_fit_barge
     mu = np.full(omega.size, 0.5 * math.pi)
     ours = {"haskind": haskind_transfer(strip)(omega, omega**2 / ship.gravity, mu, 0.0)[:, 3],
             "relative_motion": diffraction_transfer(strip, omega, omega**2 / ship.gravity, mu, 0.0)[:, 3]}
@@ -183,12 +188,31 @@ def test_haskind_long_wave_limit_is_the_stf_heave_pitch_radiation_load(wigley_st
     np.testing.assert_allclose(load[4], expected[4], rtol=0, atol=5e-3 * scale * wigley_strip.ship.length)
 
 
-def test_haskind_long_wave_limit_holds_with_a_submerged_bulb(config_dir):
+KCS_GRID = np.linspace(0.02, 1.2, 40)
+
+
+@pytest.fixture(scope="module")
+def kcs_strip(config_dir, tmp_path_factory):
+    """The KCS's strip theory on KCS_GRID, for either diffraction form: ``kcs_strip(form)``. The section tables and
+    the close-fit mapping the Haskind form needs are computed once, in a cache directory of this module's own
+    (they depend on the hull and the grid, not on the diffraction form), so that no stale entry from another run
+    is read."""
+    cache = tmp_path_factory.mktemp("kcs_strip_cache")
+    kcs = load_ship(config_dir / "ships" / "kcs.yaml")
+
+    def build(form: str) -> StripTheory:
+        return StripTheory(dataclasses.replace(kcs, diffraction_method=form), omega=KCS_GRID, cache_dir=cache)
+
+    return build
+
+
+def test_haskind_long_wave_limit_holds_with_a_submerged_bulb(kcs_strip):
     # The KCS bulb stations forward of the FP are fully submerged: they have no mapped potential, and their load
     # comes from their circles' coefficients. In long waves the total must still be STF's radiation load of the
     # whole hull, bulb included (its a33 moves A35 by 2-3 %, which a Haskind sum over the mapped sections misses).
-    ship = load_ship(config_dir / "ships" / "kcs.yaml")
-    strip = StripTheory(ship, omega=np.linspace(0.2, 1.5, 14))
+    # (The pitch tests' grid: 0.8 rad/s lies between its points; the misses are 0.36 and 0.16 of the tolerances,
+    # and without the submerged sections' load 2.6 and 10.7 of them, as on a grid through 0.8 rad/s.)
+    strip = kcs_strip("haskind")
     assert np.any(strip.tables.submerged_area > 0.0)
     omega, k, mu = 0.8, 1e-9, math.pi
     load = HaskindTransfer(strip)([omega], [k], [mu], 0.0)[0]
@@ -240,12 +264,12 @@ def test_section_potentials_integrate_to_the_section_added_mass_and_damping():
         strict=True, reason="the thesis's relative-motion diffraction has no counterpart of STF's U B33/ω² in A53: "
         "at speed its pitch moment in long waves carries an O(ω) term the radiation does not cancel, and the pitch "
         "TF grows without bound (KCS, Fn 0.261: 1.20, 1.35, 1.63, 2.11 at λ/L 5, 10, 20, 40)"))])
-def test_pitch_follows_the_wave_slope_in_long_waves_at_speed(config_dir, form):
+def test_pitch_follows_the_wave_slope_in_long_waves_at_speed(kcs_strip, form):
     # In waves much longer than the ship, at any speed, the ship contours the wave: pitch/(kζa) → 1.
     from ship_sim_ros.analysis.linear import linear_response
 
-    ship = dataclasses.replace(load_ship(config_dir / "ships" / "kcs.yaml"), diffraction_method=form)
-    strip = StripTheory(ship, omega=np.linspace(0.02, 1.2, 40))
+    strip = kcs_strip(form)
+    ship = strip.ship
     k = 2.0 * math.pi / (np.array([10.0, 20.0]) * ship.length)
     speed = 0.261 * math.sqrt(ship.gravity * ship.length)
     response = linear_response(ship, np.sqrt(ship.gravity * k), math.pi, speed, strip=strip)
