@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 
+from ship_sim_ros.cli import main
 from ship_sim_ros.physics.dynamics.assembly import MODELS
 from ship_sim_ros.precompile import SEA_KINDS, compile_cases
 
@@ -75,8 +76,7 @@ def test_after_compile_the_first_step_of_a_scenario_compiles_nothing(tmp_path):
 
 
 @pytest.mark.parametrize("workers", ["0", "-2"])
-def test_compile_refuses_a_worker_count_below_one(workers):
-    done = subprocess.run([sys.executable, "-m", "ship_sim_ros.cli", "compile", "--workers", workers],
-                          capture_output=True, text=True, timeout=120)
-    assert done.returncode == 2
-    assert done.stderr.strip() == f"ship-sim: error: --workers: expected an integer >= 1, found {workers}"
+def test_compile_refuses_a_worker_count_below_one(capsys, workers):
+    # In this process (the real entry point's exit status is test_cli_commands.py's): refused before any work.
+    assert main(["compile", "--workers", workers]) == 2
+    assert capsys.readouterr().err.strip() == f"ship-sim: error: --workers: expected an integer >= 1, found {workers}"
