@@ -1,6 +1,7 @@
 """Capytaine NetCDF databases: the round trip, Capytaine's own layout, the cache and the one-line CLI paths."""
 
 import math
+import shutil
 
 import numpy as np
 import pytest
@@ -73,16 +74,28 @@ def test_layout_is_capytaines_own_and_capytaine_files_read_back():
     np.testing.assert_array_equal(result.excitation, theirs["excitation_force"].values)
 
 
-def test_cache_returns_the_stored_result(tmp_path, box_barge):
-    first = panel_method_coefficients(box_barge, [1.0], [math.pi], cache_dir=tmp_path)
-    assert len(list(tmp_path.glob("panel-*.pkl"))) == 1
-    second = panel_method_coefficients(box_barge, [1.0], [math.pi], cache_dir=tmp_path)
+@pytest.fixture(scope="module")
+def head_sea_solve(tmp_path_factory, box_barge):
+    """One Capytaine solve of the box barge at 1 rad/s in head seas (the CLI's default settings), cached in a
+    directory of this module's own: (that directory, the result). The cache test and the CLI test share it."""
+    cache = tmp_path_factory.mktemp("panel_cache")
+    return cache, panel_method_coefficients(box_barge, [1.0], [math.pi], cache_dir=cache)
+
+
+def test_cache_returns_the_stored_result(tmp_path, box_barge, head_sea_solve):
+    stored, first = head_sea_solve
+    cache = tmp_path / "cache"
+    shutil.copytree(stored, cache)
+    assert len(list(cache.glob("panel-*.pkl"))) == 1  # the first solve stored its result
+    second = panel_method_coefficients(box_barge, [1.0], [math.pi], cache_dir=cache)
     np.testing.assert_array_equal(first.added_mass, second.added_mass)
-    other = panel_method_coefficients(box_barge, [1.1], [math.pi], cache_dir=tmp_path)
-    assert len(list(tmp_path.glob("panel-*.pkl"))) == 2 and not np.array_equal(other.damping, first.damping)
+    other = panel_method_coefficients(box_barge, [1.1], [math.pi], cache_dir=cache)
+    assert len(list(cache.glob("panel-*.pkl"))) == 2 and not np.array_equal(other.damping, first.damping)
 
 
-def test_cli_capytaine_source_writes_the_database(tmp_path, capsys, config_dir, monkeypatch):
+def test_cli_capytaine_source_writes_the_database(tmp_path, capsys, config_dir, monkeypatch, head_sea_solve):
+    # On a copy of the module's cache: the CLI's solve (the ship file's box barge, 1 rad/s, 180°) is the stored one.
+    shutil.copytree(head_sea_solve[0], tmp_path / "cache")
     monkeypatch.setenv("SHIP_SIM_CACHE", str(tmp_path / "cache"))
     out = tmp_path / "box.nc"
     assert main(["coefficients", str(config_dir / "ships" / "box_barge.yaml"), "--source", "capytaine",
@@ -92,6 +105,8 @@ def test_cli_capytaine_source_writes_the_database(tmp_path, capsys, config_dir, 
     entries = {(int(r[1]), int(r[2])): float(r[5]) for r in (line.split(",") for line in lines[1:])}
     assert entries[(3, 3)] > 0 and (1, 1) in entries  # the panel method has surge too
     assert read_bem_database(out).omega.tolist() == [1.0]
+    np.testing.assert_array_equal(read_bem_database(out).added_mass, head_sea_solve[1].added_mass)
+    assert len(list((tmp_path / "cache").glob("panel-*.pkl"))) == 1  # served from the stored solve
 
 
 def test_cli_one_line_errors(capsys, config_dir, monkeypatch, tmp_path):
