@@ -57,3 +57,31 @@ def box_barge_panel(box_barge):
     return panel_method_coefficients(box_barge, BOX_BARGE_PANEL_OMEGA, list(BOX_BARGE_PANEL_HEADINGS.values()),
                                      equilibrium=eq, settings=PanelMethodSettings(infinite_frequency=False),
                                      cache_dir=default_cache_directory())
+
+
+@pytest.fixture
+def cli_in_process(capsys):
+    """``ship-sim ARGS`` as ``main(ARGS)`` in this process (no 1.3 s+ interpreter start and import per call):
+    ``cli_in_process(*args)`` returns a CompletedProcess like ``subprocess.run``'s, with the status main returns
+    (or argparse's SystemExit code), what it wrote, and in stderr the warnings a fresh Python would print there
+    (not the deprecation ones it hides). An exception main lets through, which a fresh Python would print as a
+    traceback, fails the test. The real entry point's exit status is test_cli_commands.py's subprocess test."""
+    import subprocess
+    import warnings
+
+    from ship_sim_ros.cli import main
+
+    def run(*args: str) -> subprocess.CompletedProcess:
+        capsys.readouterr()
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("default")
+            try:
+                code = main(list(args))
+            except SystemExit as exc:
+                code = exc.code
+        out, err = capsys.readouterr()
+        shown = [w for w in caught if not issubclass(w.category, (DeprecationWarning, PendingDeprecationWarning))]
+        err += "".join(warnings.formatwarning(w.message, w.category, w.filename, w.lineno) for w in shown)
+        return subprocess.CompletedProcess(list(args), code, out, err)
+
+    return run

@@ -3,7 +3,6 @@
 import json
 import subprocess
 import sys
-import warnings
 from pathlib import Path
 
 import pytest
@@ -18,24 +17,6 @@ def _run(*args):
     """``ship-sim`` in a fresh Python: the exit status of the real entry point (``sys.exit(main())``)."""
     return subprocess.run([sys.executable, "-m", "ship_sim_ros.cli", *args], capture_output=True, text=True,
                           cwd=ROOT, timeout=300)
-
-
-def _main(capsys, *args) -> subprocess.CompletedProcess:
-    """``main(args)`` in this process (no 1.3 s+ interpreter start and import), as a CompletedProcess like
-    :func:`_run`'s: the status main returns (or argparse's SystemExit), and what it wrote, with the warnings a fresh
-    Python would print to stderr (not the deprecation ones it hides). An exception main lets through, which a fresh
-    Python would print as a traceback, fails the test."""
-    capsys.readouterr()
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("default")
-        try:
-            code = main(list(args))
-        except SystemExit as exc:
-            code = exc.code
-    out, err = capsys.readouterr()
-    shown = [w for w in caught if not issubclass(w.category, (DeprecationWarning, PendingDeprecationWarning))]
-    err += "".join(warnings.formatwarning(w.message, w.category, w.filename, w.lineno) for w in shown)
-    return subprocess.CompletedProcess(list(args), code, out, err)
 
 
 def test_hydrostatics_json_has_the_documented_keys(capsys, config_dir):
@@ -109,11 +90,11 @@ def _box(config_dir):
         ("unknown generator", lambda d: d["hull"].update(generator="sphere"), "hull.generator"),
     ],
 )
-def test_bad_ship_file_gives_one_line_error(tmp_path, capsys, config_dir, case, edit, key):
+def test_bad_ship_file_gives_one_line_error(tmp_path, cli_in_process, config_dir, case, edit, key):
     data = _box(config_dir)
     edit(data)
     bad = _write(tmp_path / "bad_ship.yaml", data)
-    result = _main(capsys, "hydrostatics", str(bad))
+    result = cli_in_process("hydrostatics", str(bad))
     assert result.returncode == 2, case
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1, result.stderr
@@ -128,29 +109,29 @@ def _scenario(config_dir, **sea):
     return data
 
 
-def test_unknown_spectrum_gives_one_line_error(tmp_path, capsys, config_dir):
+def test_unknown_spectrum_gives_one_line_error(tmp_path, cli_in_process, config_dir):
     bad = _write(tmp_path / "bad_scenario.yaml", _scenario(config_dir, spectrum="tma_typo"))
-    result = _main(capsys, "run", str(bad), "--duration", "1")
+    result = cli_in_process("run", str(bad), "--duration", "1")
     assert result.returncode == 2
     line = result.stderr.strip()
     assert "\n" not in line and "bad_scenario.yaml" in line and "sea.spectrum" in line and "jonswap" in line
 
 
-def test_speed_needs_exactly_one_unit(tmp_path, capsys, config_dir):
+def test_speed_needs_exactly_one_unit(tmp_path, cli_in_process, config_dir):
     data = _scenario(config_dir)
     data["speed"] = {"froude": 0.2, "speed_mps": 5.0}
-    result = _main(capsys, "run", str(_write(tmp_path / "two_speeds.yaml", data)))
+    result = cli_in_process("run", str(_write(tmp_path / "two_speeds.yaml", data)))
     assert result.returncode == 2 and "speed" in result.stderr and "exactly one of" in result.stderr
 
 
-def test_missing_file_and_bad_range_are_clear(tmp_path, capsys, config_dir, monkeypatch):
+def test_missing_file_and_bad_range_are_clear(tmp_path, cli_in_process, config_dir, monkeypatch):
     # The real entry point once (its exit status and stderr in a fresh Python), the rest in this process.
     result = _run("hydrostatics", str(tmp_path / "nope.yaml"))
     assert result.returncode == 2 and "nope.yaml" in result.stderr and "Traceback" not in result.stderr
     monkeypatch.chdir(ROOT)
-    result = _main(capsys, "run", "config/scenarios/nope.yaml")
+    result = cli_in_process("run", "config/scenarios/nope.yaml")
     assert result.returncode == 2 and "error: config/scenarios/nope.yaml:" in result.stderr  # the path as typed
-    result = _main(capsys, "gz", str(config_dir / "ships" / "box_barge.yaml"), "--heel-deg", "60:0:5")
+    result = cli_in_process("gz", str(config_dir / "ships" / "box_barge.yaml"), "--heel-deg", "60:0:5")
     assert result.returncode == 2 and "--heel-deg" in result.stderr
 
 
@@ -181,11 +162,11 @@ def test_rao_linear_and_time_agree_for_a_small_head_wave(capsys, config_dir):
     assert linear["heave_amp_m"] == pytest.approx(0.01 * linear["heave_nondim"])
 
 
-def test_rao_5dof_needs_a_manoeuvring_block_and_6dof_needs_the_time_method(capsys, config_dir):
-    result = _main(capsys, "rao", str(config_dir / "ships" / "wigley_1.yaml"), "--heading-deg", "90",
+def test_rao_5dof_needs_a_manoeuvring_block_and_6dof_needs_the_time_method(cli_in_process, config_dir):
+    result = cli_in_process("rao", str(config_dir / "ships" / "wigley_1.yaml"), "--heading-deg", "90",
                    "--omega", "0.5", "--method", "time", "--model", "5dof")
     assert result.returncode == 2 and "no manoeuvring block" in result.stderr and "Traceback" not in result.stderr
-    result = _main(capsys, "rao", str(config_dir / "ships" / "box_barge.yaml"), "--heading-deg", "90",
+    result = cli_in_process("rao", str(config_dir / "ships" / "box_barge.yaml"), "--heading-deg", "90",
                    "--omega", "0.5", "--method", "linear", "--model", "6dof")
     assert result.returncode == 2 and "free-surge" in result.stderr and "Traceback" not in result.stderr
 

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import math
-import subprocess
 
 import pytest
 
@@ -21,7 +20,6 @@ from ship_sim_ros.analysis.manoeuvres import (
     simulate_mmg_3dof,
     turning_circle_measures,
 )
-from ship_sim_ros.cli import main
 from ship_sim_ros.io.ship_file import load_ship
 from ship_sim_ros.physics.control.schedules import constant_rudder
 from ship_sim_ros.physics.dynamics.assembly import ModelOptions
@@ -101,17 +99,8 @@ def test_kvlcc2_unified_turn_matches_the_3dof_mmg_model_without_radiation(config
     assert unified.revolutions == pytest.approx(mmg.propeller_revolutions, rel=1e-9)
 
 
-def _cli(capsys, *args: str) -> subprocess.CompletedProcess:
-    """``ship-sim`` in this process (the real entry point's exit status is test_cli_commands.py's): main's status
-    and what it wrote; an exception escaping it (a traceback in a shell) fails the test."""
-    capsys.readouterr()
-    code = main(list(args))
-    out, err = capsys.readouterr()
-    return subprocess.CompletedProcess(list(args), code, out, err)
-
-
-def test_cli_manoeuvre_prints_imo_measures(capsys, config_dir):
-    result = _cli(capsys, "manoeuvre", str(config_dir / "ships" / "kvlcc2.yaml"), "--zigzag", "10", "--json")
+def test_cli_manoeuvre_prints_imo_measures(cli_in_process, config_dir):
+    result = cli_in_process("manoeuvre", str(config_dir / "ships" / "kvlcc2.yaml"), "--zigzag", "10", "--json")
     assert result.returncode == 0, result.stderr
     out = json.loads(result.stdout)
     assert out["manoeuvre"] == "zigzag" and out["approach_speed_mps"] == pytest.approx(1.179)
@@ -123,8 +112,8 @@ def test_cli_manoeuvre_prints_imo_measures(capsys, config_dir):
     (("box_barge.yaml", "--turning-circle", "50", "--froude", "0.2"), "steering gear"),
     (("box_barge.yaml", "--zigzag", "10"), "approach speed"),
 ])
-def test_cli_manoeuvre_rejects_bad_input_without_traceback(capsys, config_dir, args, message):
-    result = _cli(capsys, "manoeuvre", str(config_dir / "ships" / args[0]), *args[1:])
+def test_cli_manoeuvre_rejects_bad_input_without_traceback(cli_in_process, config_dir, args, message):
+    result = cli_in_process("manoeuvre", str(config_dir / "ships" / args[0]), *args[1:])
     assert result.returncode == 2 and message in result.stderr and "Traceback" not in result.stderr
 
 
