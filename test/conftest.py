@@ -17,6 +17,20 @@ def pytest_xdist_auto_num_workers(config) -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 
+BLAS_THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def pytest_configure(config) -> None:
+    """A parallel run (pytest-xdist) already puts one worker on each CPU: each worker's BLAS and OpenMP then use one
+    thread (set here, in the controller, before the workers start and load numpy), where by default each would
+    start a thread per CPU and the workers' threads would contend for the same CPUs (a KCS close-fit strip theory
+    took 7.1-7.4 s in each of two concurrent processes, 4.8-4.9 s with one thread each). A variable already set
+    is left as it is; a serial run (``-n 0``) keeps every thread."""
+    if getattr(config.option, "numprocesses", None) and "PYTEST_XDIST_WORKER" not in os.environ:
+        for name in BLAS_THREAD_VARIABLES:
+            os.environ.setdefault(name, "1")
+
+
 @pytest.fixture(scope="session")
 def config_dir() -> Path:
     return CONFIG
