@@ -17,6 +17,20 @@ def pytest_xdist_auto_num_workers(config) -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 
+BLAS_THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def pytest_configure(config) -> None:
+    """A parallel run (pytest-xdist) already puts one worker on each CPU: each worker's BLAS and OpenMP then use one
+    thread (set here, in the controller, before the workers start and load numpy), where by default each would
+    start a thread per CPU and the workers' threads would contend for the same CPUs (a KCS close-fit strip theory
+    took 7.1-7.4 s in each of two concurrent processes, 4.8-4.9 s with one thread each). A variable already set
+    is left as it is; a serial run (``-n 0``) keeps every thread."""
+    if getattr(config.option, "numprocesses", None) and "PYTEST_XDIST_WORKER" not in os.environ:
+        for name in BLAS_THREAD_VARIABLES:
+            os.environ.setdefault(name, "1")
+
+
 @pytest.fixture(scope="session")
 def config_dir() -> Path:
     return CONFIG
@@ -57,3 +71,31 @@ def box_barge_panel(box_barge):
     return panel_method_coefficients(box_barge, BOX_BARGE_PANEL_OMEGA, list(BOX_BARGE_PANEL_HEADINGS.values()),
                                      equilibrium=eq, settings=PanelMethodSettings(infinite_frequency=False),
                                      cache_dir=default_cache_directory())
+
+
+@pytest.fixture
+def cli_in_process(capsys):
+    """``ship-sim ARGS`` as ``main(ARGS)`` in this process (no 1.3 s+ interpreter start and import per call):
+    ``cli_in_process(*args)`` returns a CompletedProcess like ``subprocess.run``'s, with the status main returns
+    (or argparse's SystemExit code), what it wrote, and in stderr the warnings a fresh Python would print there
+    (not the deprecation ones it hides). An exception main lets through, which a fresh Python would print as a
+    traceback, fails the test. The real entry point's exit status is test_cli_commands.py's subprocess test."""
+    import subprocess
+    import warnings
+
+    from ship_sim_ros.cli import main
+
+    def run(*args: str) -> subprocess.CompletedProcess:
+        capsys.readouterr()
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("default")
+            try:
+                code = main(list(args))
+            except SystemExit as exc:
+                code = exc.code
+        out, err = capsys.readouterr()
+        shown = [w for w in caught if not issubclass(w.category, (DeprecationWarning, PendingDeprecationWarning))]
+        err += "".join(warnings.formatwarning(w.message, w.category, w.filename, w.lineno) for w in shown)
+        return subprocess.CompletedProcess(list(args), code, out, err)
+
+    return run

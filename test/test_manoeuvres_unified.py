@@ -11,8 +11,6 @@ from __future__ import annotations
 
 import json
 import math
-import subprocess
-import sys
 
 import pytest
 
@@ -101,13 +99,8 @@ def test_kvlcc2_unified_turn_matches_the_3dof_mmg_model_without_radiation(config
     assert unified.revolutions == pytest.approx(mmg.propeller_revolutions, rel=1e-9)
 
 
-def _cli(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "ship_sim_ros.cli", *args], capture_output=True, text=True,
-                          timeout=300)
-
-
-def test_cli_manoeuvre_prints_imo_measures(config_dir):
-    result = _cli("manoeuvre", str(config_dir / "ships" / "kvlcc2.yaml"), "--zigzag", "10", "--json")
+def test_cli_manoeuvre_prints_imo_measures(cli_in_process, config_dir):
+    result = cli_in_process("manoeuvre", str(config_dir / "ships" / "kvlcc2.yaml"), "--zigzag", "10", "--json")
     assert result.returncode == 0, result.stderr
     out = json.loads(result.stdout)
     assert out["manoeuvre"] == "zigzag" and out["approach_speed_mps"] == pytest.approx(1.179)
@@ -119,8 +112,8 @@ def test_cli_manoeuvre_prints_imo_measures(config_dir):
     (("box_barge.yaml", "--turning-circle", "50", "--froude", "0.2"), "steering gear"),
     (("box_barge.yaml", "--zigzag", "10"), "approach speed"),
 ])
-def test_cli_manoeuvre_rejects_bad_input_without_traceback(config_dir, args, message):
-    result = _cli("manoeuvre", str(config_dir / "ships" / args[0]), *args[1:])
+def test_cli_manoeuvre_rejects_bad_input_without_traceback(cli_in_process, config_dir, args, message):
+    result = cli_in_process("manoeuvre", str(config_dir / "ships" / args[0]), *args[1:])
     assert result.returncode == 2 and message in result.stderr and "Traceback" not in result.stderr
 
 
