@@ -26,6 +26,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from timing import best_of
 
 ROOT = Path(__file__).resolve().parent.parent
 BENCH_SEAS = ("regular", "irregular")
@@ -33,14 +34,7 @@ BENCH_SEAS = ("regular", "irregular")
 
 def _best_cpu_time(function, repeats: int, number: int) -> float:
     """Best mean thread CPU time per call [s] over ``repeats`` batches of ``number`` calls, after a warm-up."""
-    function()
-    best = math.inf
-    for _ in range(repeats):
-        start = time.thread_time()
-        for _ in range(number):
-            function()
-        best = min(best, (time.thread_time() - start) / number)
-    return best
+    return best_of(function, repeats, number, clock=time.thread_time)
 
 
 def _bench_sea(name: str):
