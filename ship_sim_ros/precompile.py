@@ -49,18 +49,22 @@ table over two frequencies and one heading costs a second where a short-crested 
 
 @dataclass(frozen=True)
 class CompileCase:
-    """One code path: a scenario file, optionally with another model or sea (``None``: as written), or the
-    compiled 3-DOF manoeuvring loop of that file's ship (``manoeuvre`` True)."""
+    """One code path: a scenario file, optionally with another model or sea (``None``: as written) or another
+    radiation memory model (``memory``), or the compiled 3-DOF manoeuvring loop of that file's ship (``manoeuvre``
+    True)."""
 
     scenario: Path
     model: str | None = None
     sea: str | None = None
     manoeuvre: bool = False
+    memory: str | None = None
 
     @property
     def label(self) -> str:
         if self.manoeuvre:
             return f"{self.scenario.stem}: 3-DOF MMG turning circle and zig-zag"
+        if self.memory is not None:
+            return f"{self.scenario.stem}: as written, {self.memory} memory"
         if self.model is None:
             return f"{self.scenario.stem}: as written"
         return f"{self.scenario.stem}: {self.model}, {self.sea} sea"
@@ -76,6 +80,7 @@ def compile_cases(scenario_dir: Path | None = None) -> list[CompileCase]:
     from .io.config import package_config_dir
     from .io.scenario import load_scenario
     from .physics.dynamics.assembly import MODELS
+    from .physics.vessel.ship import RADIATION_MEMORY_MODELS
 
     directory = scenario_dir or package_config_dir() / "scenarios"
     files = sorted(directory.glob("*.yaml"), key=lambda path: (path.stem != "default", path.name))
@@ -92,6 +97,10 @@ def compile_cases(scenario_dir: Path | None = None) -> list[CompileCase]:
             manoeuvres.append(CompileCase(path, manoeuvre=True))
         variants += [CompileCase(path, model, sea) for model, definition in MODELS.items()
                      if manoeuvring or not definition.manoeuvring for sea in SEA_KINDS]
+        radiation = scenario.ship.radiation
+        if radiation.source == "strip_theory":  # the other memory model's kernels, from the sections' own fit
+            variants += [CompileCase(path, memory=memory) for memory in RADIATION_MEMORY_MODELS
+                         if memory != radiation.memory]
     return as_written[:1] + manoeuvres + as_written[1:] + variants
 
 
@@ -129,6 +138,9 @@ def run_case(case: CompileCase) -> float:
         for schedule in (constant_rudder(angle, t_execute=dt), ZigzagSchedule(angle, angle)):
             simulate_mmg_3dof(ship, schedule, MANOEUVRE_STEPS * dt, dt)
         return time.perf_counter() - start
+    if case.memory is not None:
+        ship = replace(scenario.ship, radiation=replace(scenario.ship.radiation, memory=case.memory))
+        scenario = replace(scenario, ship=ship)
     if case.model is not None:
         relative_heading = scenario.sea.relative_heading if scenario.sea.kind != "calm" else math.radians(30.0)
         scenario = replace(scenario, model=case.model, sea=_sea(case.sea, scenario.time_step, relative_heading))

@@ -47,6 +47,8 @@ def test_every_scenario_model_and_sea_is_a_case():
     assert any(case.manoeuvre for case in cases)
     default = {(case.model, case.sea) for case in cases if case.scenario.stem == "default" and case.model}
     assert default == {(model, sea) for model in MODELS for sea in SEA_KINDS}
+    # The ship file's other radiation memory model (the state-space fit of issue 23) is a path of its own.
+    assert any(case.memory == "state_space" and case.model is None for case in cases if case.scenario.stem == "default")
 
 
 def test_after_compile_the_first_step_of_a_scenario_compiles_nothing(tmp_path):
