@@ -207,7 +207,6 @@ RCL_ERROR = re.compile(r"^\[ERROR\] \[[\d.]+\] \[rcl\]: ")
 DIVERGING_SIMULATOR = """
 import sys
 import numpy as np
-from ship_sim_ros.physics.dynamics import compiled_step  # noqa: F401  (records the kernels' force methods first)
 from ship_sim_ros.physics.dynamics import rigid_body as dynamics
 weight = dynamics.Gravity.force
 def diverging(self, state, t):  # a NaN load from t = 0.5 s on: an unstable model (patched: the step calls it)

@@ -249,15 +249,17 @@ _KIND_CLASSES = ((FroudeKrylovRestoring, _FK), (Gravity, _GRAVITY), (MemoryForce
                  (RudderForce, _RUDDER), (PropellerForce, _PROPELLER), (WaveDriftForce, _DRIFT))
 """The classes of :data:`KINDS` (exactly these: a subclass may load differently)."""
 
-_KERNEL_FORCES = {cls: cls.force for cls, _ in _KIND_CLASSES}
-"""The ``force`` methods whose kernels :func:`rk4_step` calls."""
-
-
 def _own_force(model) -> bool:
     """Whether ``model``'s ``force`` was replaced (a test's patch, on the instance or on its class): then its
     kernel is not its load, and its ``force`` is called from Python (a fallback row; the Python loop where patched
-    after the step was built)."""
-    return "force" in getattr(model, "__dict__", ()) or type(model).force is not _KERNEL_FORCES[type(model)]
+    after the step was built). The class's own method is recognised by where it was defined, so a patch made
+    before this module was imported is seen too."""
+    if "force" in getattr(model, "__dict__", ()):
+        return True
+    cls = type(model)
+    method = cls.force
+    return not (getattr(method, "__qualname__", None) == f"{cls.__qualname__}.force"
+                and getattr(method, "__module__", None) == cls.__module__)
 
 
 def _cached(value: float | None) -> float:
